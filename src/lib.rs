@@ -3,9 +3,11 @@
 //! Robot kinematics and dynamics generated from URDF at build time.
 //! This crate is the facade and the command-line tool; the work is done by
 //!
-//! - [`runtime`] (`symdyn-runtime`): the robot [`Model`](runtime::Model) from
-//!   URDF, the [`Kinematics`](runtime::Kinematics) / [`Dynamics`](runtime::Dynamics)
-//!   traits, generic RNE/CRBA, IK, control and simulation;
+//! - [`model`] (`symdyn-model`): the robot [`Model`](model::Model) from URDF,
+//!   joint models, spatial algebra, model errors;
+//! - [`runtime`] (`symdyn-runtime`): the [`Kinematics`](runtime::Kinematics) /
+//!   [`Dynamics`](runtime::Dynamics) traits, generic RNE/CRBA, IK, control and
+//!   simulation;
 //! - [`codegen`] (`symdyn-codegen`): Model → expression graph → Rust source,
 //!   and the [`Builder`](codegen::Builder) for `build.rs`;
 //! - [`generated`] (`symdyn-generated`): the bundled robots' generated modules.
@@ -21,4 +23,5 @@
 
 pub use symdyn_codegen as codegen;
 pub use symdyn_generated as generated;
+pub use symdyn_model as model;
 pub use symdyn_runtime as runtime;

@@ -15,7 +15,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use symdyn_runtime::{Model, ModelError};
+use symdyn_model::{Model, ModelError};
 
 use crate::generate::{Function, Generated, Options, generate, sanitize_ident};
 

@@ -1,6 +1,6 @@
 //! Symbolic composite-rigid-body algorithm: the joint-space mass matrix.
 
-use symdyn_runtime::JointKind;
+use symdyn_model::JointKind;
 
 use crate::expr::{Graph, Id};
 use crate::kinematics::SymModel;

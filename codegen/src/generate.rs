@@ -5,7 +5,7 @@ use std::collections::HashSet;
 use nalgebra::Vector3;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
-use symdyn_runtime::{Model, ModelError, ModelErrorKind};
+use symdyn_model::{Model, ModelError, ModelErrorKind};
 
 use crate::emit::{Dim, EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
 use crate::kinematics::{ARG_Q, ARG_QD, ARG_QDD, ARG_TAU, SymModel};
@@ -300,7 +300,7 @@ pub struct Lowered<'m> {
     /// The functions to emit, in order.
     pub specs: Vec<FnSpec>,
     /// The tip frames, first is the default.
-    pub tips: Vec<symdyn_runtime::LinkFrame>,
+    pub tips: Vec<symdyn_model::LinkFrame>,
 }
 
 impl Lowered<'_> {

@@ -1,6 +1,6 @@
 //! Symbolic forward kinematics and geometric Jacobian.
 
-use symdyn_runtime::{JointKind, LinkFrame, Model};
+use symdyn_model::{JointKind, LinkFrame, Model};
 
 use crate::expr::{Graph, Id};
 use crate::sym::{SymOps, SymTransform, V3};

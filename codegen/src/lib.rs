@@ -1,6 +1,6 @@
 //! # symdyn-codegen
 //!
-//! Reads a robot [`Model`](symdyn_runtime::Model) and emits specialised,
+//! Reads a robot [`Model`](symdyn_model::Model) and emits specialised,
 //! unrolled, allocation-free Rust for its kinematics and dynamics. The
 //! pipeline, one module per stage:
 //!
@@ -21,7 +21,7 @@
 //!   <joint name="j" type="continuous">
 //!     <parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
 //!   </joint></robot>"#;
-//! let model = symdyn_runtime::Model::from_urdf_str(urdf, "one.urdf").unwrap();
+//! let model = symdyn_model::Model::from_urdf_str(urdf, "one.urdf").unwrap();
 //! let module = generate(&model, &Options::default()).unwrap();
 //! assert!(module.source.contains("pub fn fk(q: &[f64; DOF]) -> [[f64; 4]; 4]"));
 //! ```

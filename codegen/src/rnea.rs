@@ -7,7 +7,7 @@
 //! O(n) expressions; zero `q̇`/`q̈` fold away, leaving gravity alone.
 
 use nalgebra::Vector3;
-use symdyn_runtime::{Inertia, JointKind};
+use symdyn_model::{Inertia, JointKind};
 
 use crate::expr::{Graph, Id};
 use crate::kinematics::SymModel;

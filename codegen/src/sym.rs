@@ -3,7 +3,7 @@
 //! are written with these, mirroring the numeric ones of the runtime.
 
 use nalgebra::{Matrix3, Vector3};
-use symdyn_runtime::{JointKind, RigidTransform};
+use symdyn_model::{JointKind, RigidTransform};
 
 use crate::expr::{Graph, Id};
 

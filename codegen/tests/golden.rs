@@ -12,7 +12,7 @@ use std::path::Path;
 
 use sha2::{Digest, Sha256};
 use symdyn_codegen::{CoriolisForm, Function, Options, generate};
-use symdyn_runtime::Model;
+use symdyn_model::Model;
 
 const ROBOTS: &[(&str, &[&str])] = &[
     ("planar2r", &[]),

@@ -29,9 +29,9 @@
 
 use nalgebra::Matrix6;
 
-use crate::model::{Model, RigidTransform};
+use symdyn_model::{Model, RigidTransform};
 use crate::robot::{JointMatrix, JointVector};
-use crate::spatial::{Force, Motion, SpatialInertia};
+use symdyn_model::{Force, Motion, SpatialInertia};
 
 /// The Coriolis matrix `C(q, q̇)` with `C_ij = Σ_k Γ_ijk q̇_k` (Christoffel
 /// symbols of the first kind), so that `τ = M q̈ + C q̇ + g` and `Ṁ = C + Cᵀ`.
@@ -47,7 +47,7 @@ pub fn coriolis_matrix<const N: usize>(
     qd: &JointVector<N>,
 ) -> JointMatrix<N> {
     assert_eq!(model.dof(), N, "model DoF does not match N");
-    let x: [RigidTransform; N] = core::array::from_fn(|i| model.joints[i].transform(q[i]));
+    let x: [RigidTransform; N] = core::array::from_fn(|i| model.joints[i].transform(q.as_slice()));
     let s: [Motion; N] = core::array::from_fn(|i| model.joints[i].motion_subspace());
     let mut composite: [SpatialInertia; N] =
         core::array::from_fn(|i| SpatialInertia::from(&model.joints[i].inertia));

@@ -1,9 +1,9 @@
 //! The composite-rigid-body algorithm for the joint-space mass matrix
 //! (Featherstone, *Rigid Body Dynamics Algorithms*, §6.2), for kinematic trees.
 
-use crate::model::{Model, RigidTransform};
+use symdyn_model::{Model, RigidTransform};
 use crate::robot::{JointMatrix, JointVector};
-use crate::spatial::{Motion, SpatialInertia};
+use symdyn_model::{Motion, SpatialInertia};
 
 /// The joint-space mass matrix `M(q)`, symmetric positive semi-definite
 /// (definite unless some joint moves no mass, see
@@ -19,7 +19,7 @@ use crate::spatial::{Motion, SpatialInertia};
 /// If `model.dof() != N`.
 pub fn crba<const N: usize>(model: &Model, q: &JointVector<N>) -> JointMatrix<N> {
     assert_eq!(model.dof(), N, "model DoF does not match N");
-    let x: [RigidTransform; N] = core::array::from_fn(|i| model.joints[i].transform(q[i]));
+    let x: [RigidTransform; N] = core::array::from_fn(|i| model.joints[i].transform(q.as_slice()));
     let s: [Motion; N] = core::array::from_fn(|i| model.joints[i].motion_subspace());
     // Composite inertias start as the bodies' own and grow as children are folded in.
     let mut composite: [SpatialInertia; N] =

@@ -4,9 +4,9 @@
 use nalgebra::Vector3;
 
 use crate::kinematics::body_poses;
-use crate::model::Model;
+use symdyn_model::Model;
 use crate::robot::JointVector;
-use crate::spatial::{Motion, SpatialInertia};
+use symdyn_model::{Motion, SpatialInertia};
 
 /// Kinetic energy `T = ½ Σ_b v_bᵀ I_b v_b`, summed over the bodies' spatial
 /// velocities (one forward pass, `O(N)`); equals `½ q̇ᵀ M q̇`.
@@ -24,7 +24,7 @@ pub fn kinetic_energy<const N: usize>(
     for i in 0..N {
         let joint = &model.joints[i];
         let v_parent = match joint.parent {
-            Some(p) => joint.transform(q[i]).inv_act_motion(&v[p]),
+            Some(p) => joint.transform(q.as_slice()).inv_act_motion(&v[p]),
             None => Motion::zero(),
         };
         v[i] = v_parent + joint.motion_subspace() * qd[i];

@@ -12,7 +12,7 @@ use core::fmt;
 use nalgebra::{Cholesky, Vector3};
 
 use crate::crba::crba;
-use crate::model::Model;
+use symdyn_model::Model;
 use crate::rnea::nonlinear_effects;
 use crate::robot::{JointMatrix, JointVector};
 

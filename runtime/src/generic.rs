@@ -2,9 +2,9 @@
 
 use nalgebra::Vector3;
 
-use crate::error::{ModelError, ModelErrorKind};
+use symdyn_model::{ModelError, ModelErrorKind};
 use crate::forward_dynamics::ForwardDynamicsError;
-use crate::model::{LinkFrame, Model, RigidTransform};
+use symdyn_model::{LinkFrame, Model, RigidTransform};
 use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
 use crate::{coriolis, crba, energy, forward_dynamics, kinematics, rnea};
 

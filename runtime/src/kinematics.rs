@@ -2,7 +2,7 @@
 
 use nalgebra::Vector3;
 
-use crate::model::{JointKind, LinkFrame, Model, RigidTransform};
+use symdyn_model::{JointKind, LinkFrame, Model, RigidTransform};
 use crate::robot::{Jacobian, JointVector};
 
 /// Base-frame pose of every body at `q` (body `i` after joint `i`'s motion).
@@ -10,7 +10,7 @@ pub fn body_poses<const N: usize>(model: &Model, q: &JointVector<N>) -> [RigidTr
     debug_assert_eq!(model.dof(), N);
     let mut poses = [RigidTransform::identity(); N];
     for (i, joint) in model.joints.iter().enumerate() {
-        let local = joint.transform(q[i]);
+        let local = joint.transform(q.as_slice());
         poses[i] = match joint.parent {
             Some(p) => poses[p].compose(&local),
             None => local,

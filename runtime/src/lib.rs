@@ -24,30 +24,32 @@ pub mod control;
 pub mod coriolis;
 pub mod crba;
 pub mod energy;
-pub mod error;
 pub mod forward_dynamics;
 pub mod generic;
 pub mod ik;
 pub mod kinematics;
-pub mod model;
 pub mod rnea;
 pub mod robot;
 pub mod simulate;
 pub mod so3;
-pub mod spatial;
-#[cfg(feature = "testing")]
-pub mod testing;
 pub mod trajectory;
-mod urdf;
+
+/// The robot model this crate's algorithms run on (re-exported `symdyn-model`).
+pub use symdyn_model as model;
+/// Random robots for property tests (re-exported `symdyn_model::testing`).
+#[cfg(feature = "testing")]
+pub use symdyn_model::{dispatch_dof, testing};
+pub use symdyn_model::spatial;
 
 pub use coriolis::{christoffel, coriolis_matrix};
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};
-pub use error::{ModelError, ModelErrorKind};
 pub use forward_dynamics::{ForwardDynamicsError, forward_dynamics, try_forward_dynamics};
 pub use generic::GenericRobot;
 pub use ik::{IkError, IkSolution, IkSolver};
-pub use model::{Inertia, Joint, JointKind, LinkFrame, Model, RigidTransform};
+pub use symdyn_model::{
+    Force, Inertia, Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind, Motion,
+    RigidTransform, SpatialInertia,
+};
 pub use rnea::{generalized_gravity, nonlinear_effects, rnea};
 pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
-pub use spatial::{Force, Motion, SpatialInertia};

@@ -3,9 +3,9 @@
 
 use nalgebra::Vector3;
 
-use crate::model::{Model, RigidTransform};
+use symdyn_model::{Model, RigidTransform};
 use crate::robot::JointVector;
-use crate::spatial::{Force, Motion, SpatialInertia};
+use symdyn_model::{Force, Motion, SpatialInertia};
 
 /// Inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` by the recursive
 /// Newton–Euler algorithm.
@@ -35,7 +35,7 @@ pub fn rnea<const N: usize>(
     // Forward pass: velocities, accelerations and the net force each body needs.
     for i in 0..N {
         let joint = &model.joints[i];
-        x[i] = joint.transform(q[i]);
+        x[i] = joint.transform(q.as_slice());
         let s = joint.motion_subspace();
         let vj = s * qd[i];
         let (v_parent, a_parent) = match joint.parent {

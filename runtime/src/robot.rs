@@ -6,7 +6,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 
 /// Joint-space vector of a robot with `N` degrees of freedom.
 pub type JointVector<const N: usize> = SVector<f64, N>;

@@ -30,7 +30,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::control::{JointTarget, Reference};
 use crate::ik::{self, IkError, IkSolver, Tolerances};
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 use crate::robot::{Jacobian, JointVector, Kinematics};
 
 /// Time derivative of the geometric Jacobian, `J̇ = Σ_k ∂J/∂q_k q̇_k`, from the

@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, Vector3};
 
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
 use crate::trajectory::jacobian_dot;
 

@@ -10,7 +10,7 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, limited_step,
     prepare, rotational_joints,
 };
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 use crate::robot::{Jacobian, JointVector, Kinematics};
 
 /// Levenberg-Marquardt IK (Sugihara 2011, "Solvability-unconcerned inverse

@@ -54,7 +54,7 @@ pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error}
 pub use pseudo_inverse::PseudoInverse;
 pub use rng::SplitMix64;
 
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 

@@ -8,7 +8,7 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, enforce_limits,
     prepare, rotational_joints,
 };
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 

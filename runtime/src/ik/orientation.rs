@@ -15,7 +15,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::model::RigidTransform;
+use symdyn_model::RigidTransform;
 use crate::robot::Jacobian;
 use crate::so3;
 

@@ -22,7 +22,8 @@ use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
-use crate::model::{Inertia, Joint, RigidTransform};
+use crate::inertia::Inertia;
+use crate::transform::RigidTransform;
 
 /// A spatial motion vector (velocity or acceleration): angular part `ω`, and
 /// linear part `v`, the velocity of the body-fixed point at the frame origin.
@@ -397,20 +398,6 @@ impl RigidTransform {
             &(-rt * self.translation.cross_matrix()),
             &rt,
         )
-    }
-}
-
-impl Joint {
-    /// The joint's motion subspace `S` in body coordinates: the body's
-    /// velocity relative to its parent per unit `q̇`. `(a, 0)` for a rotational
-    /// joint, `(0, a)` for a prismatic one, `a` the unit axis. It is constant,
-    /// because the axis is fixed in the frame the joint moves.
-    pub fn motion_subspace(&self) -> Motion {
-        if self.kind.is_rotational() {
-            Motion::new(self.axis, Vector3::zeros())
-        } else {
-            Motion::new(Vector3::zeros(), self.axis)
-        }
     }
 }
 

@@ -15,11 +15,11 @@
 //!   definite and obeys the triangle inequality.
 //!
 //! Everything is drawn from the caller's RNG, so a fixed seed ([`rng`])
-//! reproduces a robot exactly. Const-generic code is reached from a run-time
-//! DoF with [`dispatch_dof!`](crate::dispatch_dof).
+//! reproduces a robot exactly. (The runtime's `dispatch_dof!` reaches
+//! const-generic code from a run-time DoF.)
 //!
 //! ```
-//! use symdyn_runtime::testing::{random_model, rng, RandomRobotSpec};
+//! use symdyn_model::testing::{random_model, rng, RandomRobotSpec};
 //! let mut r = rng(7);
 //! let model = random_model(&mut r, &RandomRobotSpec::tree(5));
 //! assert_eq!(model.dof(), 5);
@@ -32,7 +32,8 @@ use nalgebra::{Matrix3, SVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::model::{Model, RigidTransform};
+use crate::model::Model;
+use crate::transform::RigidTransform;
 
 /// The RNG the tests use: ChaCha8 from a fixed seed, the same on every platform.
 pub fn rng(seed: u64) -> ChaCha8Rng {

@@ -13,7 +13,10 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use quick_xml::events::{BytesStart, Event};
 
 use crate::error::{ModelError, ModelErrorKind as K};
-use crate::model::{Inertia, Joint, JointKind, LinkFrame, Model, RigidTransform};
+use crate::inertia::Inertia;
+use crate::joint::{Joint, JointKind};
+use crate::model::{LinkFrame, Model};
+use crate::transform::RigidTransform;
 
 /// Deepest element nesting accepted; URDF needs 5 (`robot/link/visual/geometry/mesh`).
 pub const MAX_XML_DEPTH: usize = 32;
@@ -823,8 +826,9 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
             None => (parent_body, origin),
             Some(j) => {
                 let index = model.joints.len();
+                let (idx_q, idx_v) = (model.nq(), model.nv());
                 model.joints.push(
-                    moving_joint(j, parent_body, origin)
+                    moving_joint(j, parent_body, origin, idx_q, idx_v)
                         .map_err(|(k, p)| err(joint_el(&j.name), k, p))?,
                 );
                 (Some(index), RigidTransform::identity())
@@ -878,11 +882,14 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
 }
 
 /// The [`Joint`] for a revolute, continuous or prismatic URDF joint whose
-/// parent body is `parent` and whose origin (from that body's frame) is `origin`.
+/// parent body is `parent` and whose origin (from that body's frame) is `origin`;
+/// its coordinates start at `idx_q` in `q` and `idx_v` in `v`.
 fn moving_joint(
     j: &urdf_rs::Joint,
     parent: Option<usize>,
     origin: RigidTransform,
+    idx_q: usize,
+    idx_v: usize,
 ) -> Result<Joint, (K, String)> {
     let kind = match j.joint_type {
         urdf_rs::JointType::Revolute => JointKind::Revolute,
@@ -925,6 +932,8 @@ fn moving_joint(
         name: j.name.clone(),
         kind,
         parent,
+        idx_q,
+        idx_v,
         origin,
         axis: (axis / norm).map(|x| if x.abs() < 1e-15 { 0.0 } else { x }),
         lower,

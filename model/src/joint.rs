@@ -1,0 +1,157 @@
+//! Joint models: what a joint contributes to the tree, independent of the
+//! algorithm that uses it.
+//!
+//! As in Pinocchio, a joint is described by
+//! - its sizes in the configuration and velocity vectors, `nq` and `nv`, and
+//!   where its coordinates start, `idx_q` and `idx_v`;
+//! - its configuration map `q_j ↦ M_j(q_j)`, the motion of the child frame
+//!   relative to the joint frame ([`Joint::joint_motion`]);
+//! - its motion subspace `S`, the body's velocity relative to its parent per
+//!   unit joint velocity, in body coordinates ([`Joint::motion_subspace`]).
+//!
+//! The recursive algorithms touch joints only through these, so a new kind of
+//! joint (a free-flyer root with `nq = 7, nv = 6`, a mimic joint with
+//! `nq = nv = 0`) is a new [`JointKind`], not a change to each algorithm.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::inertia::Inertia;
+use crate::spatial::Motion;
+use crate::transform::RigidTransform;
+
+/// The kinds of joint a [`Model`](crate::Model) can hold. Fixed joints are merged away.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// Rotation about the axis, bounded by limits.
+    Revolute,
+    /// Rotation about the axis, unbounded (one angle, not a cos/sin pair).
+    Continuous,
+    /// Translation along the axis.
+    Prismatic,
+}
+
+impl JointKind {
+    /// True for revolute and continuous joints.
+    pub fn is_rotational(self) -> bool {
+        !matches!(self, JointKind::Prismatic)
+    }
+
+    /// The URDF spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Continuous => "continuous",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+
+    /// Number of configuration coordinates.
+    pub fn nq(self) -> usize {
+        match self {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+        }
+    }
+
+    /// Number of velocity coordinates (the joint's degrees of freedom).
+    pub fn nv(self) -> usize {
+        match self {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+        }
+    }
+}
+
+/// One moving joint and the body it moves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    /// The URDF joint name.
+    pub name: String,
+    /// Revolute, continuous or prismatic.
+    pub kind: JointKind,
+    /// Index of the parent body, `None` for the root link.
+    pub parent: Option<usize>,
+    /// Index of the joint's first coordinate in the configuration vector `q`.
+    pub idx_q: usize,
+    /// Index of the joint's first coordinate in the velocity vector `v` (and
+    /// in accelerations and generalised forces).
+    pub idx_v: usize,
+    /// Parent body frame → joint frame at `q = 0` (fixed joints in between folded in).
+    pub origin: RigidTransform,
+    /// Unit joint axis in the joint frame.
+    pub axis: Vector3<f64>,
+    /// Lower position limit; `-inf` when unbounded.
+    pub lower: f64,
+    /// Upper position limit; `+inf` when unbounded.
+    pub upper: f64,
+    /// Velocity limit from the URDF (`inf` when not given).
+    pub velocity_limit: f64,
+    /// Effort limit from the URDF (`inf` when not given).
+    pub effort_limit: f64,
+    /// Name of the URDF link this joint moves.
+    pub child_link: String,
+    /// Mass properties of the moved body (with rigidly attached links lumped in), body frame.
+    pub inertia: Inertia,
+}
+
+impl Joint {
+    /// Number of configuration coordinates.
+    pub fn nq(&self) -> usize {
+        self.kind.nq()
+    }
+
+    /// Number of velocity coordinates.
+    pub fn nv(&self) -> usize {
+        self.kind.nv()
+    }
+
+    /// The joint's own coordinates in the configuration vector `q`.
+    pub fn q_range(&self) -> core::ops::Range<usize> {
+        self.idx_q..self.idx_q + self.nq()
+    }
+
+    /// The joint's own coordinates in the velocity vector `v`.
+    pub fn v_range(&self) -> core::ops::Range<usize> {
+        self.idx_v..self.idx_v + self.nv()
+    }
+
+    /// The configuration map: joint frame → body frame for the joint's own
+    /// coordinates `q_j` (`nq` of them): a rotation about, or a translation
+    /// along, the axis.
+    pub fn joint_motion(&self, q_j: &[f64]) -> RigidTransform {
+        match self.kind {
+            JointKind::Prismatic => RigidTransform {
+                rotation: Matrix3::identity(),
+                translation: self.axis * q_j[0],
+            },
+            JointKind::Revolute | JointKind::Continuous => RigidTransform {
+                rotation: axis_angle(&self.axis, q_j[0]),
+                translation: Vector3::zeros(),
+            },
+        }
+    }
+
+    /// `parent body frame → body frame` in configuration `q` (the whole
+    /// configuration vector; the joint reads its own coordinates).
+    pub fn transform(&self, q: &[f64]) -> RigidTransform {
+        self.origin.compose(&self.joint_motion(&q[self.q_range()]))
+    }
+
+    /// The joint's motion subspace `S` in body coordinates: the body's
+    /// velocity relative to its parent per unit `q̇`. `(a, 0)` for a rotational
+    /// joint, `(0, a)` for a prismatic one, `a` the unit axis. It is constant,
+    /// because the axis is fixed in the frame the joint moves.
+    pub fn motion_subspace(&self) -> Motion {
+        if self.kind.is_rotational() {
+            Motion::new(self.axis, Vector3::zeros())
+        } else {
+            Motion::new(Vector3::zeros(), self.axis)
+        }
+    }
+}
+
+/// Rotation by `angle` about the unit vector `axis`:
+/// `R = a aᵀ + cos θ (1 − a aᵀ) + sin θ [a]×` (Rodrigues).
+pub fn axis_angle(axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    let aat = axis * axis.transpose();
+    aat + (Matrix3::identity() - aat) * c + axis.cross_matrix() * s
+}

@@ -1,0 +1,48 @@
+//! # symdyn-model
+//!
+//! The robot model that symdyn's generator and its generic algorithms share,
+//! so that the two can never disagree about the robot:
+//!
+//! - [`Model`]: the kinematic tree after loading a URDF ([`Model::from_urdf_file`]),
+//!   fixed joints merged, validated, with every error naming the file, the
+//!   element and the problem ([`ModelError`]);
+//! - [`joint`]: joint models with their configuration and velocity sizes
+//!   (`nq`, `nv`), coordinate offsets (`idx_q`, `idx_v`), configuration map and
+//!   motion subspace;
+//! - [`spatial`]: spatial (6-D) motion, force and inertia algebra;
+//! - [`RigidTransform`] and [`Inertia`].
+//!
+//! It depends on no other symdyn crate.
+//!
+//! ```
+//! use symdyn_model::Model;
+//! let urdf = r#"<robot name="one">
+//!   <link name="base"/><link name="arm"/>
+//!   <joint name="j" type="prismatic">
+//!     <parent link="base"/><child link="arm"/><axis xyz="0 0 2"/>
+//!     <limit lower="0" upper="0.5" effort="10" velocity="1"/>
+//!   </joint></robot>"#;
+//! let model = Model::from_urdf_str(urdf, "one.urdf").unwrap();
+//! assert_eq!((model.nq(), model.nv()), (1, 1));
+//! let joint = &model.joints[0];
+//! assert_eq!(joint.axis, nalgebra::Vector3::z()); // normalised
+//! let x = joint.transform(&[0.25]);
+//! assert_eq!(x.translation.z, 0.25);
+//! ```
+
+pub mod error;
+pub mod inertia;
+pub mod joint;
+pub mod model;
+pub mod spatial;
+#[cfg(feature = "testing")]
+pub mod testing;
+pub mod transform;
+mod urdf;
+
+pub use error::{ModelError, ModelErrorKind};
+pub use inertia::Inertia;
+pub use joint::{Joint, JointKind, axis_angle};
+pub use model::{LinkFrame, Model};
+pub use spatial::{Force, Motion, SpatialInertia};
+pub use transform::RigidTransform;

@@ -1,0 +1,201 @@
+//! The kinematic tree of a robot, as both the generator and the generic
+//! algorithms see it.
+//!
+//! A [`Model`] is built once from a URDF file ([`Model::from_urdf_file`]) and
+//! never changes afterwards. Fixed joints are merged away: every body of the
+//! model is moved by exactly one joint, so joints and bodies share one index
+//! `0..bodies()`, in depth-first order from the root link (URDF child order).
+//! Body `i` is the child link of joint `i` with the links rigidly attached
+//! below it lumped in; its frame is joint `i`'s frame after the joint's motion.
+//!
+//! Coordinates are indexed separately, as in Pinocchio: joint `i` owns
+//! `q[idx_q..idx_q + nq]` and `v[idx_v..idx_v + nv]` (see [`crate::joint`]).
+//! Today every joint kind has `nq = nv = 1`, so the three indices coincide,
+//! but algorithms read a joint's coordinates through `idx_q`/`idx_v`.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use crate::error::{ModelError, ModelErrorKind};
+use crate::joint::Joint;
+use crate::transform::RigidTransform;
+/// Where a URDF link sits in the model: on which body, at which offset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkFrame {
+    /// The URDF link name.
+    pub link: String,
+    /// The body the link is rigidly attached to; `None` for the root link and
+    /// links fixed to it.
+    pub body: Option<usize>,
+    /// Body frame → link frame.
+    pub offset: RigidTransform,
+    /// True when no joint has this link as parent.
+    pub is_leaf: bool,
+}
+
+/// A robot's kinematic tree with fixed joints merged; see the module docs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    /// The URDF robot name.
+    pub name: String,
+    /// Where the model came from (a file path, or `<string>`), for messages.
+    pub source: String,
+    /// The root link; the base frame of every pose.
+    pub root_link: String,
+    /// Moving joints in depth-first order; joint `i` moves body `i`.
+    pub joints: Vec<Joint>,
+    /// Every URDF link, in depth-first order.
+    pub links: Vec<LinkFrame>,
+}
+
+impl Model {
+    /// Degrees of freedom: the length of the velocity vector, [`Model::nv`].
+    pub fn dof(&self) -> usize {
+        self.nv()
+    }
+
+    /// Length of the configuration vector `q`: the joints' `nq` summed.
+    pub fn nq(&self) -> usize {
+        self.joints.last().map_or(0, |j| j.idx_q + j.nq())
+    }
+
+    /// Length of the velocity vector `v` (and of accelerations and
+    /// generalised forces): the joints' `nv` summed.
+    pub fn nv(&self) -> usize {
+        self.joints.last().map_or(0, |j| j.idx_v + j.nv())
+    }
+
+    /// Number of moving bodies: one per joint (fixed joints merged).
+    pub fn bodies(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// Loads and validates a URDF file.
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
+        let path = path.as_ref();
+        let source = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            ModelError::new(
+                &source,
+                "file",
+                ModelErrorKind::Io,
+                format!("cannot read: {e}"),
+            )
+        })?;
+        Self::from_urdf_str(&text, &source)
+    }
+
+    /// Parses and validates URDF text; `source` names it in error messages.
+    pub fn from_urdf_str(text: &str, source: &str) -> Result<Self, ModelError> {
+        crate::urdf::build_model(text, source)
+    }
+
+    /// The link called `name`.
+    pub fn link(&self, name: &str) -> Result<&LinkFrame, ModelError> {
+        self.links.iter().find(|l| l.link == name).ok_or_else(|| {
+            ModelError::new(
+                &self.source,
+                format!("link \"{}\"", name.escape_debug()),
+                ModelErrorKind::UnknownTip,
+                format!(
+                    "no such link; links are: {}",
+                    self.links
+                        .iter()
+                        .map(|l| l.link.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        })
+    }
+
+    /// Leaf links that at least one moving joint moves: the candidate tips.
+    pub fn tip_candidates(&self) -> Vec<&str> {
+        self.links
+            .iter()
+            .filter(|l| l.is_leaf && l.body.is_some())
+            .map(|l| l.link.as_str())
+            .collect()
+    }
+
+    /// The end-effector link: `name` if given (it must be moved by a joint),
+    /// else the single candidate of [`Model::tip_candidates`].
+    pub fn tip(&self, name: Option<&str>) -> Result<&LinkFrame, ModelError> {
+        if let Some(name) = name {
+            let link = self.link(name)?;
+            if link.body.is_none() {
+                return Err(ModelError::new(
+                    &self.source,
+                    format!("link \"{}\"", name.escape_debug()),
+                    ModelErrorKind::UnknownTip,
+                    "is fixed to the root link: no joint moves it, so it cannot be a tip",
+                ));
+            }
+            return Ok(link);
+        }
+        let candidates = self.tip_candidates();
+        match candidates.as_slice() {
+            [one] => self.link(one),
+            [] => Err(ModelError::new(
+                &self.source,
+                "robot",
+                ModelErrorKind::NoMovingJoints,
+                "no link is moved by a joint, so there is no tip",
+            )),
+            many => Err(ModelError::new(
+                &self.source,
+                "robot",
+                ModelErrorKind::AmbiguousTip,
+                format!(
+                    "the tree has {} leaf links; name the tip (--tip LINK), one of: {}",
+                    many.len(),
+                    many.join(", ")
+                ),
+            )),
+        }
+    }
+
+    /// Bodies on the path from the root to `body`, root first (body included).
+    pub fn path_to(&self, body: usize) -> Vec<usize> {
+        let mut path = vec![body];
+        let mut b = body;
+        while let Some(p) = self.joints[b].parent {
+            path.push(p);
+            b = p;
+        }
+        path.reverse();
+        path
+    }
+
+    /// True when joint `j` moves body `b` (j is `b` or one of its ancestors).
+    pub fn supports(&self, j: usize, b: usize) -> bool {
+        let mut cur = Some(b);
+        while let Some(c) = cur {
+            if c == j {
+                return true;
+            }
+            cur = self.joints[c].parent;
+        }
+        false
+    }
+
+    /// Lower joint limits.
+    pub fn q_min(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.lower).collect()
+    }
+
+    /// Upper joint limits.
+    pub fn q_max(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.upper).collect()
+    }
+
+    /// Map from joint name to index.
+    pub fn joint_index(&self) -> HashMap<&str, usize> {
+        self.joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| (j.name.as_str(), i))
+            .collect()
+    }
+}
+
