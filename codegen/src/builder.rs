@@ -17,13 +17,17 @@ use std::path::{Path, PathBuf};
 
 use symdyn_model::{Model, ModelError};
 
+use crate::error::GenerateError;
+
 use crate::generate::{Function, Generated, Options, generate, sanitize_ident};
 
 /// Why a build step failed.
 #[derive(Debug)]
 pub enum BuildError {
-    /// The URDF is invalid, or the generator refused it.
+    /// The URDF is invalid.
     Model(ModelError),
+    /// The generator refused the robot or the options.
+    Generate(GenerateError),
     /// Writing the output failed.
     Io(PathBuf, std::io::Error),
     /// No output directory: not run from a build script and none set.
@@ -34,6 +38,7 @@ impl fmt::Display for BuildError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             BuildError::Model(e) => write!(f, "{e}"),
+            BuildError::Generate(e) => write!(f, "{e}"),
             BuildError::Io(p, e) => write!(f, "{}: cannot write: {e}", p.display()),
             BuildError::NoOutDir => {
                 write!(f, "OUT_DIR is not set: call out_dir() or run from build.rs")
@@ -47,6 +52,12 @@ impl std::error::Error for BuildError {}
 impl From<ModelError> for BuildError {
     fn from(e: ModelError) -> Self {
         BuildError::Model(e)
+    }
+}
+
+impl From<GenerateError> for BuildError {
+    fn from(e: GenerateError) -> Self {
+        BuildError::Generate(e)
     }
 }
 

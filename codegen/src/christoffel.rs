@@ -4,13 +4,14 @@
 use std::collections::HashMap;
 
 use crate::expr::{Id, Input};
-use crate::kinematics::{ARG_Q, SymModel};
+use crate::kinematics::SymModel;
+use crate::signature::Arg;
 
 /// `Γ[i][j][k] = ½(∂m_ij/∂q_k + ∂m_ik/∂q_j − ∂m_jk/∂q_i)`, flattened
 /// `i·n² + j·n + k`. Uses `Γ_ijk = Γ_ikj` (one node for both) and derivatives
 /// that fold to zero.
 pub fn christoffel(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id> {
-    let n = sm.model.dof();
+    let n = sm.model.nv();
     let g = &mut sm.g;
     // dm[k][i][j] = ∂m_ij/∂q_k, upper triangle differentiated once.
     let mut upper = Vec::with_capacity(n * (n + 1) / 2);
@@ -25,7 +26,7 @@ pub fn christoffel(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id> {
         let d = g.diff(
             &upper,
             Input {
-                arg: ARG_Q,
+                arg: Arg::Q.id(),
                 index: k as u16,
             },
         );
@@ -56,7 +57,7 @@ pub fn christoffel(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id> {
 
 /// `C[i][j] = Σ_k Γ[i][j][k] q̇_k`, flattened row-major.
 pub fn coriolis_matrix(sm: &mut SymModel, gamma: &[Id]) -> Vec<Id> {
-    let n = sm.model.dof();
+    let n = sm.model.nv();
     let qd = sm.qd.clone();
     let g = &mut sm.g;
     let mut c = Vec::with_capacity(n * n);
@@ -76,7 +77,7 @@ pub fn coriolis_matrix(sm: &mut SymModel, gamma: &[Id]) -> Vec<Id> {
 /// because `Σ_k ∂m_ij/∂q_k q̇_k = Ṁ_ij` and `Σ_k ∂m_ik/∂q_j q̇_k = ∂p_i/∂q_j`.
 /// `Ṁ` is one forward-mode pass over `M`; `p` comes from body momenta in O(n).
 pub fn coriolis_matrix_from_momentum(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id> {
-    let n = sm.model.dof();
+    let n = sm.model.nv();
     let qd = sm.qd.clone();
     let p = crate::rnea::generalized_momentum(sm, &qd);
     let g = &mut sm.g;
@@ -84,7 +85,7 @@ pub fn coriolis_matrix_from_momentum(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id
         .map(|k| {
             (
                 Input {
-                    arg: ARG_Q,
+                    arg: Arg::Q.id(),
                     index: k as u16,
                 },
                 qd[k],
@@ -99,7 +100,7 @@ pub fn coriolis_matrix_from_momentum(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id
             g.diff(
                 &p,
                 Input {
-                    arg: ARG_Q,
+                    arg: Arg::Q.id(),
                     index: j as u16,
                 },
             )

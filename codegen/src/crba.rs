@@ -1,107 +1,47 @@
-//! Symbolic composite-rigid-body algorithm: the joint-space mass matrix.
+//! Symbolic composite-rigid-body algorithm: the joint-space mass matrix
+//! (Featherstone, RBDA §6.2), as the runtime's `crba`: composite inertias
+//! folded from the leaves (`I^c_λ += X I^c_i`), then each column's force
+//! `F = I^c_i S_i` carried up the supporting joints and projected,
+//! `M_ij = S_jᵀ X F`.
 
-use symdyn_model::JointKind;
-
-use crate::expr::{Graph, Id};
+use crate::expr::Id;
+use crate::joint::SymJoint;
 use crate::kinematics::SymModel;
-use crate::rnea::SymInertia;
-use crate::sym::{M3, SymOps, SymTransform, V3};
+use crate::spatial::SymInertia;
 
-/// A composite inertia moved from a child frame into its parent frame (`x`
-/// places the child in the parent): `h' = R h + m p`,
-/// `I' = R I Rᵀ + 2 (p·Rh) 1 − p (Rh)ᵀ − (Rh) pᵀ + m (|p|² 1 − p pᵀ)`.
-fn to_parent(g: &mut Graph, x: &SymTransform, c: &SymInertia) -> SymInertia {
-    let rh = g.mv(&x.r, &c.h);
-    let mp = g.vscale(c.m, &x.p);
-    let h = g.vadd(&rh, &mp);
-    let ri = g.mm(&x.r, &c.io);
-    let prh = g.dot(&x.p, &rh);
-    let two_prh = {
-        let two = g.constant(2.0);
-        g.mul(two, prh)
-    };
-    let pp = g.dot(&x.p, &x.p);
-    let mpp = g.mul(c.m, pp);
-    let diag = g.add(two_prh, mpp);
-    let zero = g.zero();
-    let mut io: M3 = [[zero; 3]; 3];
-    for i in 0..3 {
-        for j in i..3 {
-            let rir = g.dot(&ri[i], &x.r[j]);
-            let a = g.mul(x.p[i], rh[j]);
-            let b = g.mul(rh[i], x.p[j]);
-            let pij = g.mul(x.p[i], x.p[j]);
-            let mpij = g.mul(c.m, pij);
-            let cross = g.add(a, b);
-            let t = g.add(cross, mpij);
-            let mut e = g.sub(rir, t);
-            if i == j {
-                e = g.add(e, diag);
-            }
-            io[i][j] = e;
-            io[j][i] = e;
-        }
-    }
-    SymInertia { m: c.m, h, io }
-}
-
-fn add(g: &mut Graph, a: &SymInertia, b: &SymInertia) -> SymInertia {
-    SymInertia {
-        m: g.add(a.m, b.m),
-        h: g.vadd(&a.h, &b.h),
-        io: std::array::from_fn(|i| std::array::from_fn(|j| g.add(a.io[i][j], b.io[i][j]))),
-    }
-}
-
-/// `M(q)`, row-major `n × n` (symmetric: `m[i][j]` and `m[j][i]` are one node).
+/// `M(q)`, row-major `nv × nv` (symmetric: `m[i][j]` and `m[j][i]` are one node).
 pub fn mass_matrix(sm: &mut SymModel) -> Vec<Vec<Id>> {
-    let n = sm.model.dof();
     let model = sm.model;
-    let g = &mut sm.g;
-    let mut comp: Vec<SymInertia> = model
-        .joints
-        .iter()
-        .map(|j| SymInertia::of(g, &j.inertia))
-        .collect();
-    for i in (0..n).rev() {
-        if let Some(p) = model.joints[i].parent {
-            let moved = to_parent(g, &sm.local[i], &comp[i]);
-            comp[p] = add(g, &comp[p], &moved);
+    let bodies = model.bodies();
+    let mut composite: Vec<SymInertia> = (0..bodies).map(|i| sm.inertia(i)).collect();
+    // Children follow their parents, so in reverse order every subtree is
+    // complete by the time its root is reached.
+    for i in (0..bodies).rev() {
+        if let Some(p) = sm.model.joints[i].parent {
+            let moved = sm.local[i].act_inertia(&mut sm.g, &composite[i]);
+            composite[p] = composite[p].add(&mut sm.g, &moved);
         }
     }
-    let zero = g.zero();
-    let mut m = vec![vec![zero; n]; n];
-    let project = |g: &mut Graph, j: usize, n_: &V3, f_: &V3| {
-        let axis = g.v3c(&model.joints[j].axis);
-        if model.joints[j].kind == JointKind::Prismatic {
-            g.dot(&axis, f_)
-        } else {
-            g.dot(&axis, n_)
-        }
-    };
-    for i in 0..n {
-        let joint = &model.joints[i];
-        let c = comp[i];
-        let axis = g.v3c(&joint.axis);
-        // F = I^c S: for S = (a, 0): n = I_o a, f = a × h; for S = (0, a): n = h × a, f = m a.
-        let (mut fn_, mut ff) = if joint.kind == JointKind::Prismatic {
-            (g.cross(&c.h, &axis), g.vscale(c.m, &axis))
-        } else {
-            (g.mv(&c.io, &axis), g.cross(&axis, &c.h))
-        };
-        m[i][i] = project(g, i, &fn_, &ff);
+    let zero = sm.g.zero();
+    let nv = model.nv();
+    let mut m = vec![vec![zero; nv]; nv];
+    for i in 0..bodies {
+        let joint_i = SymJoint::new(&model.joints[i]);
+        let g = &mut sm.g;
+        let mut f = joint_i.inertia_times_subspace(g, &composite[i]);
+        let vi = joint_i.joint.idx_v;
+        let s = joint_i.motion_subspace(g);
+        m[vi][vi] = s.dot(g, &f);
         let mut j = i;
         while let Some(p) = model.joints[j].parent {
-            let x = sm.local[j];
-            let rf = g.mv(&x.r, &ff);
-            let rn = g.mv(&x.r, &fn_);
-            let pxf = g.cross(&x.p, &rf);
-            fn_ = g.vadd(&rn, &pxf);
-            ff = rf;
+            f = sm.local[j].act_force(g, &f);
             j = p;
-            let e = project(g, j, &fn_, &ff);
-            m[i][j] = e;
-            m[j][i] = e;
+            let joint_j = SymJoint::new(&model.joints[j]);
+            let s = joint_j.motion_subspace(g);
+            let e = s.dot(g, &f);
+            let vj = joint_j.joint.idx_v;
+            m[vi][vj] = e;
+            m[vj][vi] = e;
         }
     }
     m

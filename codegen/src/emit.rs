@@ -10,38 +10,11 @@
 use std::collections::HashMap;
 use std::str::FromStr;
 
-use proc_macro2::{Ident, Literal, Span, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::expr::{Graph, Id, Input, Node, OpCount};
-use crate::kinematics::{ARG_Q, ARG_QD, ARG_QDD, ARG_TAU};
-
-/// One dimension of an emitted array type.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Dim {
-    /// `DOF`.
-    Dof,
-    /// A literal size.
-    Lit(usize),
-}
-
-impl Dim {
-    fn size(self, dof: usize) -> usize {
-        match self {
-            Dim::Dof => dof,
-            Dim::Lit(k) => k,
-        }
-    }
-    fn tokens(self) -> TokenStream {
-        match self {
-            Dim::Dof => quote!(DOF),
-            Dim::Lit(k) => {
-                let l = Literal::usize_unsuffixed(k);
-                quote!(#l)
-            }
-        }
-    }
-}
+use crate::signature::{Arg, Dim, Sizes};
 
 /// A function to emit.
 pub struct FnSpec {
@@ -49,8 +22,8 @@ pub struct FnSpec {
     pub name: String,
     /// Doc comment lines.
     pub doc: Vec<String>,
-    /// Argument arrays, in order (`ARG_Q`, ...).
-    pub args: Vec<u8>,
+    /// Argument arrays, in order.
+    pub args: Vec<Arg>,
     /// Return shape: one array shape (empty for a scalar `f64`), or several
     /// for a tuple of arrays; `outputs` holds them one after the other.
     pub shape: Vec<Vec<Dim>>,
@@ -94,17 +67,6 @@ pub struct FnStats {
     pub statements: usize,
     /// Number of `#[inline(never)]` parts (1 when not split).
     pub parts: usize,
-}
-
-fn arg_name(arg: u8) -> Ident {
-    let s = match arg {
-        ARG_Q => "q",
-        ARG_QD => "qd",
-        ARG_QDD => "qdd",
-        ARG_TAU => "tau",
-        _ => unreachable!("unknown argument {arg}"),
-    };
-    Ident::new(s, Span::call_site())
 }
 
 /// An `f64` literal that round-trips exactly (shortest representation,
@@ -273,7 +235,7 @@ impl Ctx<'_> {
                     ast::float(x)
                 }
             }
-            Node::Input(i) => ast::index(ast::path(arg_name(i.arg)), i.index as usize),
+            Node::Input(i) => ast::index(ast::path(Arg::from_id(i.arg).ident()), i.index as usize),
             Node::Sin(i) | Node::Cos(i) => self.trig(self.g.node(id), i),
             Node::Neg(x) => ast::neg(self.operand(x, chunk_local)),
             _ => {
@@ -377,7 +339,7 @@ fn operands(node: Node) -> Vec<Id> {
 pub fn emit_function(
     g: &Graph,
     spec: &FnSpec,
-    dof: usize,
+    sizes: &Sizes,
     opts: &EmitOptions,
 ) -> (Vec<syn::Item>, FnStats) {
     let live = g.live(&spec.outputs);
@@ -389,9 +351,10 @@ pub fn emit_function(
         .collect();
 
     // Which inputs and trig values are used.
-    let mut used_args = [false; 4];
-    // [sin used, cos used] per joint variable.
-    let mut trig_used = vec![[false; 2]; dof];
+    let mut used_args = [false; Arg::ALL.len()];
+    // [sin used, cos used] per configuration variable.
+    let nq = sizes.nq;
+    let mut trig_used = vec![[false; 2]; nq];
     for i in 0..g.len() {
         if !live[i] {
             continue;
@@ -416,12 +379,13 @@ pub fn emit_function(
         .args
         .iter()
         .map(|&a| {
-            let n = if used_args[a as usize] {
-                arg_name(a)
+            let n = if used_args[a.id() as usize] {
+                a.ident()
             } else {
-                format_ident!("_{}", arg_name(a))
+                format_ident!("_{}", a.name())
             };
-            quote!(#n: &[f64; DOF])
+            let len = a.len().tokens();
+            quote!(#n: &[f64; #len])
         })
         .collect();
     let array_ty = |shape: &[Dim]| {
@@ -440,7 +404,7 @@ pub fn emit_function(
     let sizes: Vec<Vec<usize>> = spec
         .shape
         .iter()
-        .map(|s| s.iter().map(|d| d.size(dof)).collect())
+        .map(|s| s.iter().map(|d| d.size(sizes)).collect())
         .collect();
     let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery, unused_parens)]);
 
@@ -555,11 +519,13 @@ pub fn emit_function(
         .args
         .iter()
         .map(|&a| {
-            let n = arg_name(a);
-            quote!(#n: &[f64; DOF])
+            let n = a.ident();
+            let len = a.len().tokens();
+            quote!(#n: &[f64; #len])
         })
         .collect();
-    let call_args: Vec<Ident> = spec.args.iter().map(|&a| arg_name(a)).collect();
+    let call_args: Vec<Ident> = spec.args.iter().map(|&a| a.ident()).collect();
+    let nq_len = Dim::Nq.tokens();
     let n_slots_l = Literal::usize_unsuffixed(n_slots);
     let mut parts = Vec::new();
     let mut calls = Vec::new();
@@ -569,7 +535,7 @@ pub fn emit_function(
         let mut item: syn::ItemFn = syn::parse_quote! {
             #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery, unused_parens)]
             #[inline(never)]
-            fn #part(#(#all_args,)* sc: &[(f64, f64); DOF], w: &mut [f64; #n_slots_l]) {}
+            fn #part(#(#all_args,)* sc: &[(f64, f64); #nq_len], w: &mut [f64; #n_slots_l]) {}
         };
         for (n, &id) in stmts.iter().enumerate().skip(c * limit).take(limit) {
             let t = format_ident!("t{}", n);
@@ -587,7 +553,7 @@ pub fn emit_function(
         parts.push(syn::Item::Fn(item));
         calls.push(quote!(#part(#(#call_args,)* &sc, &mut w);));
     }
-    let sc_items: Vec<TokenStream> = (0..dof)
+    let sc_items: Vec<TokenStream> = (0..nq)
         .map(|k| {
             if trig_used[k] != [false, false] {
                 let kl = Literal::usize_unsuffixed(k);
@@ -604,7 +570,7 @@ pub fn emit_function(
         #lints
         #[allow(unused_variables)]
         pub fn #name(#(#all_args),*) -> #ret_ty {
-            let sc: [(f64, f64); DOF] = [#(#sc_items),*];
+            let sc: [(f64, f64); #nq_len] = [#(#sc_items),*];
             let mut w = [0.0f64; #n_slots_l];
             #(#calls)*
         }

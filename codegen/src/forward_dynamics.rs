@@ -3,19 +3,49 @@
 //! factorisation from the leaves causes no fill-in on a tree: only entries
 //! between a body and its ancestors are touched.
 
+use symdyn_model::Model;
+
 use crate::expr::Id;
 use crate::kinematics::SymModel;
 
+/// The parent of each velocity coordinate in the tree of coordinates
+/// (Featherstone's `λ`, expanded to multi-DoF joints): the joint's previous
+/// coordinate, else the last coordinate of the nearest ancestor joint that has one.
+pub fn dof_parents(model: &Model) -> Vec<Option<usize>> {
+    let mut parent = vec![None; model.nv()];
+    for joint in &model.joints {
+        let mut above = joint.parent;
+        let mut inherited = None;
+        while let Some(p) = above {
+            if let Some(last) = model.joints[p].v_range().last() {
+                inherited = Some(last);
+                break;
+            }
+            above = model.joints[p].parent;
+        }
+        for (k, idx) in joint.v_range().enumerate() {
+            parent[idx] = if k == 0 { inherited } else { Some(idx - 1) };
+        }
+    }
+    parent
+}
+
 /// Solves `M x = rhs` symbolically (`m` from [`crate::crba::mass_matrix`]).
-pub fn solve_mass_matrix(sm: &mut SymModel, m: &[Vec<Id>], rhs: &[Id]) -> Vec<Id> {
-    let n = sm.model.dof();
-    let parent: Vec<Option<usize>> = sm.model.joints.iter().map(|j| j.parent).collect();
+///
+/// `Err(k)` when the pivot of coordinate `k` is the constant zero: `M` is
+/// singular for every `q` (a joint that moves no mass and no inertia).
+pub fn solve_mass_matrix(sm: &mut SymModel, m: &[Vec<Id>], rhs: &[Id]) -> Result<Vec<Id>, usize> {
+    let n = sm.model.nv();
+    let parent = dof_parents(sm.model);
     let g = &mut sm.g;
     let mut h: Vec<Vec<Id>> = m.to_vec();
     let one = g.one();
     let mut inv_d = vec![one; n];
     // Factorise: H_kk becomes D_k, H_ki (i an ancestor of k) becomes L_ki.
     for k in (0..n).rev() {
+        if g.value(h[k][k]) == Some(0.0) {
+            return Err(k);
+        }
         inv_d[k] = g.div(one, h[k][k]);
         let mut i = parent[k];
         while let Some(ii) = i {
@@ -53,5 +83,5 @@ pub fn solve_mass_matrix(sm: &mut SymModel, m: &[Vec<Id>], rhs: &[Id]) -> Vec<Id
             j = parent[jj];
         }
     }
-    x
+    Ok(x)
 }

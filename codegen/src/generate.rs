@@ -5,19 +5,20 @@ use std::collections::HashSet;
 use nalgebra::Vector3;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
-use symdyn_model::{Model, ModelError, ModelErrorKind};
+use symdyn_model::Model;
 
-use crate::emit::{Dim, EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
-use crate::kinematics::{ARG_Q, ARG_QD, ARG_QDD, ARG_TAU, SymModel};
-use crate::{christoffel, crba, energy, forward_dynamics, rnea};
+use crate::emit::{EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
+use crate::error::{GenerateError, GenerateErrorKind};
+use crate::functions::{FUNCTIONS, FunctionDef, Lowering, Scope};
+use crate::kinematics::SymModel;
+pub use crate::functions::Function;
 
 /// The generator's version, written into every header.
 pub const GENERATOR_VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// Largest robot the generator accepts by default; Christoffel symbols grow
-/// with n³ and compile time with the square of function size. Measured on a
-/// serial chain (release build, 2-core VM): 32 joints take 7 s and 1.3 GB and
-/// emit 0.4 M lines; 64 joints take 74 s and 10.5 GB and emit 4.2 M lines.
+/// Largest robot the generator accepts by default: Christoffel symbols grow
+/// with n³ and compile time with the square of function size (BENCHMARKS.md,
+/// scaling study, has the measured generation and compile times).
 pub const DEFAULT_MAX_DOF: usize = 64;
 
 /// Hard limit whatever [`Options::max_dof`] says: joint indices are stored in 16 bits.
@@ -30,7 +31,10 @@ pub struct Options {
     pub tips: Vec<String>,
     /// Gravity in the base frame, m/s².
     pub gravity: [f64; 3],
-    /// Emit `libm` calls so the module compiles under `#![no_std]`.
+    /// Emit code that compiles under `#![no_std]`: `libm` for the square
+    /// roots and, with [`Options::fast_trig`] off, for sin/cos (with it on,
+    /// the default, the module carries its own `sincos` and needs only `core`
+    /// unless a function takes a square root).
     pub no_std: bool,
     /// Split emitted functions above this many statements.
     pub max_statements: usize,
@@ -58,90 +62,6 @@ pub enum CoriolisForm {
     /// `C = ½(Ṁ + ∂p/∂q − (∂p/∂q)ᵀ)` with the momentum `p = M q̇`: O(n²)
     /// expressions, for long chains.
     Momentum,
-}
-
-/// A generated function, by its emitted name (for [`Options::skip`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Function {
-    /// `fk` (and `fk_<tip>`).
-    Fk,
-    /// `jacobian` (and `jacobian_<tip>`).
-    Jacobian,
-    /// `fk_jacobian` (and `fk_jacobian_<tip>`).
-    FkJacobian,
-    /// `mass_matrix`.
-    MassMatrix,
-    /// `christoffel`.
-    Christoffel,
-    /// `coriolis_matrix`.
-    CoriolisMatrix,
-    /// `gravity`.
-    Gravity,
-    /// `inverse_dynamics`.
-    InverseDynamics,
-    /// `forward_dynamics`.
-    ForwardDynamics,
-    /// `kinetic_energy`.
-    KineticEnergy,
-    /// `potential_energy`.
-    PotentialEnergy,
-}
-
-impl Function {
-    /// Every function, in emission order.
-    pub const ALL: [Function; 11] = [
-        Function::Fk,
-        Function::Jacobian,
-        Function::FkJacobian,
-        Function::MassMatrix,
-        Function::Christoffel,
-        Function::CoriolisMatrix,
-        Function::Gravity,
-        Function::InverseDynamics,
-        Function::ForwardDynamics,
-        Function::KineticEnergy,
-        Function::PotentialEnergy,
-    ];
-
-    /// The emitted name (`mass_matrix`, ...).
-    pub fn name(self) -> &'static str {
-        match self {
-            Function::Fk => "fk",
-            Function::Jacobian => "jacobian",
-            Function::FkJacobian => "fk_jacobian",
-            Function::MassMatrix => "mass_matrix",
-            Function::Christoffel => "christoffel",
-            Function::CoriolisMatrix => "coriolis_matrix",
-            Function::Gravity => "gravity",
-            Function::InverseDynamics => "inverse_dynamics",
-            Function::ForwardDynamics => "forward_dynamics",
-            Function::KineticEnergy => "kinetic_energy",
-            Function::PotentialEnergy => "potential_energy",
-        }
-    }
-}
-
-impl std::fmt::Display for Function {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Function {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        Function::ALL
-            .iter()
-            .copied()
-            .find(|f| f.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
-                format!(
-                    "unknown function \"{s}\"; functions are: {}",
-                    names.join(", ")
-                )
-            })
-    }
 }
 
 impl Default for Options {
@@ -215,7 +135,7 @@ fn comment_safe(s: &str) -> String {
 
 /// Refuses to emit a function that uses a non-finite constant: `format!` would
 /// print it as `inf` or `NaN`, an identifier, and the module would not compile.
-fn check_constants(model: &Model, sm: &SymModel, spec: &FnSpec) -> Result<(), ModelError> {
+fn check_constants(model: &Model, sm: &SymModel, spec: &FnSpec) -> Result<(), GenerateError> {
     let live = sm.g.live(&spec.outputs);
     let bad = live.iter().enumerate().any(|(i, &l)| {
         l && sm
@@ -226,21 +146,10 @@ fn check_constants(model: &Model, sm: &SymModel, spec: &FnSpec) -> Result<(), Mo
     if !bad {
         return Ok(());
     }
-    if spec.name == "forward_dynamics" {
-        return Err(ModelError::new(
-            &model.source,
-            "robot",
-            ModelErrorKind::SingularMassMatrix,
-            format!(
-                "the mass matrix is singular: {}, so forward dynamics cannot be generated; give the links <inertial> elements or generate kinematics only (--kinematics-only)",
-                massless_phrase(model)
-            ),
-        ));
-    }
-    Err(ModelError::new(
+    Err(GenerateError::new(
         &model.source,
         "robot",
-        ModelErrorKind::NonFinite,
+        GenerateErrorKind::NonFinite,
         format!(
             "function `{}` would contain a constant that overflows a 64-bit float (inf or NaN): the numbers in the URDF are too large",
             spec.name
@@ -250,7 +159,7 @@ fn check_constants(model: &Model, sm: &SymModel, spec: &FnSpec) -> Result<(), Mo
 
 /// Joints whose subtree has no mass and no inertia: `M[k][k]` is zero for every `q`.
 fn massless_flags(model: &Model) -> Vec<bool> {
-    let n = model.dof();
+    let n = model.bodies();
     let mut heavy = vec![false; n];
     for k in (0..n).rev() {
         let i = &model.joints[k].inertia;
@@ -266,7 +175,8 @@ fn massless_flags(model: &Model) -> Vec<bool> {
     heavy.iter().map(|h| !h).collect()
 }
 
-fn massless_phrase(model: &Model) -> String {
+/// The joints that move no mass, for the singular-mass-matrix message.
+pub(crate) fn massless_phrase(model: &Model) -> String {
     let names: Vec<String> = massless_flags(model)
         .iter()
         .zip(&model.joints)
@@ -312,66 +222,69 @@ impl Lowered<'_> {
             let pos = spec
                 .args
                 .iter()
-                .position(|&a| a == input.arg)
+                .position(|a| a.id() == input.arg)
                 .expect("input of a declared argument");
             args[pos][input.index as usize]
         }))
     }
 }
 
-/// Lowers `model` into expressions for every function `opts` asks for.
-pub fn lower<'m>(model: &'m Model, opts: &Options) -> Result<Lowered<'m>, ModelError> {
+/// Refuses what the generator cannot serve: no moving joints, more than
+/// [`Options::max_dof`], non-finite gravity.
+fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
     let n = model.dof();
     if n == 0 {
-        return Err(ModelError::new(
+        return Err(GenerateError::new(
             &model.source,
             "robot",
-            ModelErrorKind::NoMovingJoints,
+            GenerateErrorKind::NoMovingJoints,
             "has no moving joints: there is nothing to generate",
         ));
     }
     let max_dof = opts.max_dof.min(HARD_MAX_DOF);
     if n > max_dof {
-        return Err(ModelError::new(
+        return Err(GenerateError::new(
             &model.source,
             "robot",
-            ModelErrorKind::TooLarge,
+            GenerateErrorKind::TooLarge,
             format!(
                 "has {n} moving joints, more than the generator's limit of {max_dof}: generated code grows with the cube of the joint count (the library's Options::max_dof raises the limit, up to {HARD_MAX_DOF})"
             ),
         ));
     }
     if !opts.gravity.iter().all(|x| x.is_finite()) {
-        return Err(ModelError::new(
+        return Err(GenerateError::new(
             &model.source,
             "option gravity",
-            ModelErrorKind::NonFinite,
+            GenerateErrorKind::NonFinite,
             format!(
                 "[{}, {}, {}] is not finite; give three finite numbers in m/s²",
                 opts.gravity[0], opts.gravity[1], opts.gravity[2]
             ),
         ));
     }
-    let tips: Vec<_> = if opts.tips.is_empty() {
-        vec![model.tip(None)?.clone()]
-    } else {
-        let mut seen = HashSet::new();
-        let mut v = Vec::new();
-        for t in &opts.tips {
-            if seen.insert(t.as_str()) {
-                v.push(model.tip(Some(t))?.clone());
-            }
-        }
-        v
-    };
-    let gravity = Vector3::from(opts.gravity);
-    let mut sm = SymModel::new(model);
-    let mut specs: Vec<FnSpec> = Vec::new();
+    Ok(())
+}
 
-    // Kinematics, per tip.
+/// The tip frames `opts` names (duplicates dropped), or the single leaf.
+fn tips(model: &Model, opts: &Options) -> Result<Vec<symdyn_model::LinkFrame>, GenerateError> {
+    if opts.tips.is_empty() {
+        return Ok(vec![model.tip(None)?.clone()]);
+    }
+    let mut seen = HashSet::new();
+    let mut v = Vec::new();
+    for t in &opts.tips {
+        if seen.insert(t.as_str()) {
+            v.push(model.tip(Some(t))?.clone());
+        }
+    }
+    Ok(v)
+}
+
+/// Function-name suffixes of the tips: `[a-z0-9_]`, unique.
+fn tip_idents(tips: &[symdyn_model::LinkFrame]) -> Vec<String> {
     let mut used = HashSet::new();
-    let tip_idents: Vec<String> = tips
-        .iter()
+    tips.iter()
         .map(|t| {
             let base = sanitize_ident(&t.link);
             // `self_` + `_2` would be `self__2`, which rustc's non_snake_case
@@ -385,207 +298,104 @@ pub fn lower<'m>(model: &'m Model, opts: &Options) -> Result<Lowered<'m>, ModelE
             }
             name
         })
+        .collect()
+}
+
+/// Lowers `model` into expressions for every function `opts` asks for.
+pub fn lower<'m>(model: &'m Model, opts: &Options) -> Result<Lowered<'m>, GenerateError> {
+    lower_with(model, opts, &[])
+}
+
+/// [`lower`], with `extra` functions of the caller's own after the table's.
+pub fn lower_with<'m>(
+    model: &'m Model,
+    opts: &Options,
+    extra: &[FunctionDef],
+) -> Result<Lowered<'m>, GenerateError> {
+    check_request(model, opts)?;
+    let tips = tips(model, opts)?;
+    let idents = tip_idents(&tips);
+    let table = Function::ALL
+        .iter()
+        .filter(|f| !opts.skip.contains(f))
+        .map(|f| f.def());
+    let defs: Vec<&FunctionDef> = table
+        .chain(extra)
+        .filter(|d| opts.dynamics || !d.dynamics)
         .collect();
-    let want = |f: Function| !opts.skip.contains(&f);
-    for (t, tip) in tips.iter().enumerate() {
-        let fk = sm.fk(tip);
-        let jac = sm.jacobian(tip);
-        let tip_doc = format!("`{}`", comment_safe(&tip.link));
-        let mut jac_rows = Vec::with_capacity(6 * n);
-        for r in 0..6 {
-            for col in &jac {
-                jac_rows.push(col[r]);
-            }
-        }
-        let mut names = Vec::new();
+    debug_assert_eq!(FUNCTIONS.len(), Function::ALL.len());
+
+    let mut lowering = Lowering::new(
+        SymModel::new(model),
+        Vector3::from(opts.gravity),
+        opts.coriolis,
+        tips,
+    );
+    let mut specs = Vec::new();
+    // Per-tip functions first, tip by tip: the first tip's under the plain
+    // names, and with several tips every tip's under `name_<tip>` too.
+    for t in 0..lowering.tips.len() {
+        let tip_doc = format!("`{}`", comment_safe(&lowering.tips[t].link));
+        let mut suffixes = Vec::new();
         if t == 0 {
-            names.push((String::new(), true));
+            suffixes.push(String::new());
         }
-        if tips.len() > 1 {
-            names.push((format!("_{}", tip_idents[t]), false));
+        if lowering.tips.len() > 1 {
+            suffixes.push(format!("_{}", idents[t]));
         }
-        for (suffix, _first) in names {
-            if want(Function::Fk) {
-                specs.push(FnSpec {
-                    name: format!("fk{suffix}"),
-                    doc: vec![
-                        format!(" Base → {tip_doc} pose: 4×4 homogeneous matrix, row-major."),
-                        String::new(),
-                    ],
-                    args: vec![ARG_Q],
-                    shape: vec![vec![Dim::Lit(4), Dim::Lit(4)]],
-                    outputs: fk.iter().flatten().copied().collect(),
-                });
-            }
-            if want(Function::Jacobian) {
-                specs.push(FnSpec {
-                    name: format!("jacobian{suffix}"),
-                    doc: vec![
-                        format!(" Geometric Jacobian of {tip_doc}: rows `vx vy vz wx wy wz` (velocity of the"),
-                        " tip origin and angular velocity, both in base axes), one column per joint.".into(),
-                        String::new(),
-                    ],
-                    args: vec![ARG_Q],
-                    shape: vec![vec![Dim::Lit(6), Dim::Dof]],
-                    outputs: jac_rows.clone(),
-                });
-            }
-            if want(Function::FkJacobian) {
-                specs.push(FnSpec {
-                    name: format!("fk_jacobian{suffix}"),
-                    doc: vec![
-                        format!(" [`fk{suffix}`] and [`jacobian{suffix}`] of {tip_doc} together, sharing their"),
-                        " common subexpressions (what a Jacobian IK step needs).".into(),
-                        String::new(),
-                    ],
-                    args: vec![ARG_Q],
-                    shape: vec![vec![Dim::Lit(4), Dim::Lit(4)], vec![Dim::Lit(6), Dim::Dof]],
-                    outputs: fk.iter().flatten().copied().chain(jac_rows.iter().copied()).collect(),
-                });
+        for suffix in &suffixes {
+            for def in defs.iter().filter(|d| d.scope == Scope::Tip) {
+                specs.push(spec(&mut lowering, def, t, suffix, &tip_doc)?);
             }
         }
     }
-
-    if opts.dynamics {
-        let zeros = vec![sm.g.zero(); n];
-        let need_gamma = want(Function::Christoffel)
-            || (want(Function::CoriolisMatrix) && opts.coriolis == CoriolisForm::Christoffel);
-        let need_m = need_gamma || want(Function::MassMatrix) || want(Function::ForwardDynamics);
-        let m = if need_m {
-            crba::mass_matrix(&mut sm)
-        } else {
-            Vec::new()
-        };
-        if want(Function::MassMatrix) {
-            specs.push(FnSpec {
-                name: "mass_matrix".into(),
-                doc: vec![
-                    " Joint-space mass matrix `M(q)` (symmetric positive definite).".into(),
-                    String::new(),
-                ],
-                args: vec![ARG_Q],
-                shape: vec![vec![Dim::Dof, Dim::Dof]],
-                outputs: m.iter().flatten().copied().collect(),
-            });
-        }
-        let gamma = if need_gamma {
-            christoffel::christoffel(&mut sm, &m)
-        } else {
-            Vec::new()
-        };
-        if want(Function::Christoffel) {
-            specs.push(FnSpec {
-                name: "christoffel".into(),
-                doc: vec![
-                    " Christoffel symbols of the first kind,".into(),
-                    " `Γ[i][j][k] = ½(∂m_ij/∂q_k + ∂m_ik/∂q_j − ∂m_jk/∂q_i)`.".into(),
-                    String::new(),
-                ],
-                args: vec![ARG_Q],
-                shape: vec![vec![Dim::Dof, Dim::Dof, Dim::Dof]],
-                outputs: gamma.clone(),
-            });
-        }
-        if want(Function::CoriolisMatrix) {
-            let c = match opts.coriolis {
-                CoriolisForm::Christoffel => christoffel::coriolis_matrix(&mut sm, &gamma),
-                CoriolisForm::Momentum => christoffel::coriolis_matrix_from_momentum(&mut sm, &m),
-            };
-            specs.push(FnSpec {
-                name: "coriolis_matrix".into(),
-                doc: vec![
-                    " Coriolis matrix `C[i][j] = Σ_k Γ[i][j][k]·qd[k]`, so `τ = M q̈ + C q̇ + g` and"
-                        .into(),
-                    " `Ṁ − 2C` is skew-symmetric.".into(),
-                    String::new(),
-                ],
-                args: vec![ARG_Q, ARG_QD],
-                shape: vec![vec![Dim::Dof, Dim::Dof]],
-                outputs: c,
-            });
-        }
-        if want(Function::Gravity) {
-            let grav = rnea::rnea(&mut sm, &zeros, &zeros, &gravity);
-            specs.push(FnSpec {
-                name: "gravity".into(),
-                doc: vec![" Gravity torques `g(q) = ∂U/∂q`.".into(), String::new()],
-                args: vec![ARG_Q],
-                shape: vec![vec![Dim::Dof]],
-                outputs: grav,
-            });
-        }
-        let qd = sm.qd.clone();
-        let qdd = sm.qdd.clone();
-        if want(Function::InverseDynamics) {
-            let id = rnea::rnea(&mut sm, &qd, &qdd, &gravity);
-            specs.push(FnSpec {
-                name: "inverse_dynamics".into(),
-                doc: vec![
-                    " Inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)`, as an unrolled recursive"
-                        .into(),
-                    " Newton-Euler pass.".into(),
-                    String::new(),
-                ],
-                args: vec![ARG_Q, ARG_QD, ARG_QDD],
-                shape: vec![vec![Dim::Dof]],
-                outputs: id,
-            });
-        }
-        if want(Function::ForwardDynamics) {
-            let bias = rnea::rnea(&mut sm, &qd, &zeros, &gravity);
-            let tau = sm.tau.clone();
-            let rhs: Vec<_> = tau
-                .iter()
-                .zip(&bias)
-                .map(|(&t, &b)| sm.g.sub(t, b))
-                .collect();
-            let fd = forward_dynamics::solve_mass_matrix(&mut sm, &m, &rhs);
-            specs.push(FnSpec {
-                name: "forward_dynamics".into(),
-                doc: vec![
-                    " Forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)`: unrolled `Lᵀ D L` factorisation of the"
-                        .into(),
-                    " generated `M`, no matrix inverse.".into(),
-                    String::new(),
-                ],
-                args: vec![ARG_Q, ARG_QD, ARG_TAU],
-                shape: vec![vec![Dim::Dof]],
-                outputs: fd,
-            });
-        }
-        if want(Function::KineticEnergy) {
-            let ke = energy::kinetic_energy(&mut sm);
-            specs.push(FnSpec {
-                name: "kinetic_energy".into(),
-                doc: vec![" Kinetic energy `½ q̇ᵀ M q̇`.".into(), String::new()],
-                args: vec![ARG_Q, ARG_QD],
-                shape: vec![vec![]],
-                outputs: vec![ke],
-            });
-        }
-        if want(Function::PotentialEnergy) {
-            let pe = energy::potential_energy(&mut sm, &gravity);
-            specs.push(FnSpec {
-                name: "potential_energy".into(),
-                doc: vec![
-                    " Potential energy `U(q)` in the gravity field, zero at the base origin."
-                        .into(),
-                    String::new(),
-                ],
-                args: vec![ARG_Q],
-                shape: vec![vec![]],
-                outputs: vec![pe],
-            });
-        }
+    for def in defs.iter().filter(|d| d.scope == Scope::Robot) {
+        specs.push(spec(&mut lowering, def, 0, "", "")?);
     }
+    Ok(Lowered {
+        sm: lowering.sm,
+        specs,
+        tips: lowering.tips,
+    })
+}
 
-    Ok(Lowered { sm, specs, tips })
+/// Builds one table entry into a function to emit.
+fn spec(
+    lowering: &mut Lowering,
+    def: &FunctionDef,
+    tip: usize,
+    suffix: &str,
+    tip_doc: &str,
+) -> Result<FnSpec, GenerateError> {
+    let mut doc: Vec<String> = def
+        .doc
+        .iter()
+        .map(|line| line.replace("{suffix}", suffix).replace("{tip}", tip_doc))
+        .collect();
+    doc.push(String::new());
+    Ok(FnSpec {
+        name: format!("{}{suffix}", def.name),
+        doc,
+        args: def.args.to_vec(),
+        shape: def.shape.iter().map(|s| s.to_vec()).collect(),
+        outputs: (def.build)(lowering, tip)?,
+    })
 }
 
 /// Generates the module for `model`.
-pub fn generate(model: &Model, opts: &Options) -> Result<Generated, ModelError> {
-    let Lowered { sm, specs, tips } = lower(model, opts)?;
-    let n = model.dof();
+pub fn generate(model: &Model, opts: &Options) -> Result<Generated, GenerateError> {
+    generate_with(model, opts, &[])
+}
+
+/// [`generate`], with `extra` functions of the caller's own after the table's
+/// (see [`FunctionDef`]).
+pub fn generate_with(
+    model: &Model,
+    opts: &Options,
+    extra: &[FunctionDef],
+) -> Result<Generated, GenerateError> {
+    let Lowered { sm, specs, tips } = lower_with(model, opts, extra)?;
+    let sizes = sm.sizes();
     let emit_opts = EmitOptions {
         no_std: opts.no_std,
         max_statements: opts.max_statements,
@@ -602,7 +412,7 @@ pub fn generate(model: &Model, opts: &Options) -> Result<Generated, ModelError> 
             " Operation count: {} add, {} mul, {} div, {} sqrt, {} sin_cos, {} neg.",
             ops.add, ops.mul, ops.div, ops.sqrt, ops.trig, ops.neg
         ));
-        let (fn_items, s) = emit_function(&sm.g, &spec, n, &emit_opts);
+        let (fn_items, s) = emit_function(&sm.g, &spec, &sizes, &emit_opts);
         items.extend(fn_items);
         stats.push(s);
     }
@@ -635,7 +445,7 @@ pub fn generate(model: &Model, opts: &Options) -> Result<Generated, ModelError> 
     Ok(Generated {
         source,
         functions: stats,
-        dof: n,
+        dof: model.dof(),
     })
 }
 
@@ -740,9 +550,10 @@ fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
         h.push_str(&format!("// Skipped functions: {}\n", skipped.join(", ")));
     }
     h.push_str(&format!("// Joints ({}):\n", model.dof()));
-    for (i, j) in model.joints.iter().enumerate() {
+    for j in &model.joints {
         h.push_str(&format!(
-            "//   q[{i}] {} ({})\n",
+            "//   q[{}] {} ({})\n",
+            j.idx_q,
             comment_safe(&j.name),
             j.kind.as_str()
         ));
@@ -757,12 +568,12 @@ fn format_module(
     tokens: TokenStream,
     functions: Vec<syn::Item>,
     header: &str,
-) -> Result<String, ModelError> {
+) -> Result<String, GenerateError> {
     let mut file: syn::File = syn::parse2(tokens).map_err(|e| {
-        ModelError::new(
+        GenerateError::new(
             "<generator>",
             "emitted module",
-            ModelErrorKind::Parse,
+            GenerateErrorKind::Internal,
             format!("internal error: {e}"),
         )
     })?;
@@ -784,7 +595,7 @@ mod tests {
 
     #[test]
     fn function_names_round_trip() {
-        for f in Function::ALL {
+        for &f in Function::ALL {
             assert_eq!(f.name().parse::<Function>(), Ok(f));
         }
         assert!(
@@ -815,7 +626,7 @@ mod tests {
             },
         )
         .unwrap();
-        for f in Function::ALL {
+        for &f in Function::ALL {
             let emitted = some.source.contains(&format!("pub fn {}(", f.name()));
             assert_eq!(emitted, !skip.contains(&f), "{f}");
         }

@@ -1,18 +1,14 @@
-//! Symbolic forward kinematics and geometric Jacobian.
+//! The model lowered into the expression graph ([`SymModel`]: inputs, joint
+//! transforms, body poses), and symbolic forward kinematics and geometric
+//! Jacobians.
 
-use symdyn_model::{JointKind, LinkFrame, Model};
+use symdyn_model::{LinkFrame, Model};
 
 use crate::expr::{Graph, Id};
-use crate::sym::{SymOps, SymTransform, V3};
-
-/// Argument index of `q` in emitted functions.
-pub const ARG_Q: u8 = 0;
-/// Argument index of `qd`.
-pub const ARG_QD: u8 = 1;
-/// Argument index of `qdd`.
-pub const ARG_QDD: u8 = 2;
-/// Argument index of `tau`.
-pub const ARG_TAU: u8 = 3;
+use crate::joint::SymJoint;
+use crate::params::InertialParams;
+use crate::signature::{Arg, Sizes};
+use crate::sym::{SymOps, SymTransform};
 
 /// A model lowered into an expression graph: joint variables, each body's
 /// transform relative to its parent and to the base.
@@ -21,13 +17,15 @@ pub struct SymModel<'m> {
     pub model: &'m Model,
     /// The graph every expression of this robot lives in.
     pub g: Graph,
-    /// `q[i]`.
+    /// Where the bodies' inertial parameters come from (see [`SymModel::inertia`]).
+    pub params: InertialParams,
+    /// `q[k]`, `k < nq`.
     pub q: Vec<Id>,
-    /// `qd[i]`.
+    /// `qd[k]`, `k < nv`.
     pub qd: Vec<Id>,
-    /// `qdd[i]`.
+    /// `qdd[k]`, `k < nv`.
     pub qdd: Vec<Id>,
-    /// `tau[i]`.
+    /// `tau[k]`, `k < nv`.
     pub tau: Vec<Id>,
     /// Parent body → body `i` at `q`.
     pub local: Vec<SymTransform>,
@@ -36,20 +34,19 @@ pub struct SymModel<'m> {
 }
 
 impl<'m> SymModel<'m> {
-    /// Lowers `model`: inputs, joint transforms, body poses.
+    /// Lowers `model`: inputs, joint transforms, body poses; inertial
+    /// parameters folded in as constants.
     pub fn new(model: &'m Model) -> Self {
         let mut g = Graph::new();
-        let n = model.dof();
-        let q: Vec<Id> = (0..n).map(|i| g.input(ARG_Q, i)).collect();
-        let qd = (0..n).map(|i| g.input(ARG_QD, i)).collect();
-        let qdd = (0..n).map(|i| g.input(ARG_QDD, i)).collect();
-        let tau = (0..n).map(|i| g.input(ARG_TAU, i)).collect();
-        let mut local = Vec::with_capacity(n);
-        let mut pose: Vec<SymTransform> = Vec::with_capacity(n);
-        for (i, joint) in model.joints.iter().enumerate() {
-            let origin = g.tc(&joint.origin);
-            let motion = g.joint_motion(joint.kind, &joint.axis, q[i]);
-            let t = g.compose(&origin, &motion);
+        let (nq, nv) = (model.nq(), model.nv());
+        let q: Vec<Id> = (0..nq).map(|i| g.input(Arg::Q.id(), i)).collect();
+        let qd = (0..nv).map(|i| g.input(Arg::Qd.id(), i)).collect();
+        let qdd = (0..nv).map(|i| g.input(Arg::Qdd.id(), i)).collect();
+        let tau = (0..nv).map(|i| g.input(Arg::Tau.id(), i)).collect();
+        let mut local = Vec::with_capacity(model.bodies());
+        let mut pose: Vec<SymTransform> = Vec::with_capacity(model.bodies());
+        for joint in &model.joints {
+            let t = SymJoint::new(joint).transform(&mut g, &q);
             let base = match joint.parent {
                 Some(p) => {
                     let parent = pose[p];
@@ -63,6 +60,7 @@ impl<'m> SymModel<'m> {
         Self {
             model,
             g,
+            params: InertialParams::Constants,
             q,
             qd,
             qdd,
@@ -70,6 +68,19 @@ impl<'m> SymModel<'m> {
             local,
             pose,
         }
+    }
+
+    /// The model's vector lengths.
+    pub fn sizes(&self) -> Sizes {
+        Sizes {
+            nq: self.model.nq(),
+            nv: self.model.nv(),
+        }
+    }
+
+    /// The joint model of body `i`'s joint.
+    pub fn joint(&self, i: usize) -> SymJoint<'m> {
+        SymJoint::new(&self.model.joints[i])
     }
 
     /// Base → `link` pose.
@@ -97,24 +108,26 @@ impl<'m> SymModel<'m> {
         })
     }
 
-    /// Geometric Jacobian of `link` (rows vx vy vz wx wy wz, base axes, link origin), 6 × n.
+    /// Geometric Jacobian of `link` (rows vx vy vz wx wy wz, base axes, link
+    /// origin), one column per velocity coordinate: each supporting joint's
+    /// motion subspace in base axes, its linear part moved to the link origin.
     pub fn jacobian(&mut self, link: &LinkFrame) -> Vec<[Id; 6]> {
-        let n = self.model.dof();
         let tip = self.link_pose(link).p;
         let zero = self.g.zero();
-        let mut cols = vec![[zero; 6]; n];
+        let mut cols = vec![[zero; 6]; self.model.nv()];
         let Some(b) = link.body else { return cols };
         for j in self.model.path_to(b) {
-            let joint = &self.model.joints[j];
-            let axis = self.g.v3c(&joint.axis);
-            let z: V3 = self.g.mv(&self.pose[j].r, &axis);
-            cols[j] = if joint.kind == JointKind::Prismatic {
-                [z[0], z[1], z[2], zero, zero, zero]
-            } else {
-                let r = self.g.vsub(&tip, &self.pose[j].p);
-                let v = self.g.cross(&z, &r);
-                [v[0], v[1], v[2], z[0], z[1], z[2]]
-            };
+            let s = self.joint(j).motion_subspace(&mut self.g);
+            let pose = self.pose[j];
+            let g = &mut self.g;
+            let w = g.mv(&pose.r, &s.angular);
+            let mut v = g.mv(&pose.r, &s.linear);
+            if w.iter().any(|&x| g.value(x) != Some(0.0)) {
+                let r = g.vsub(&tip, &pose.p);
+                let wxr = g.cross(&w, &r);
+                v = g.vadd(&v, &wxr);
+            }
+            cols[self.model.joints[j].idx_v] = [v[0], v[1], v[2], w[0], w[1], w[2]];
         }
         cols
     }

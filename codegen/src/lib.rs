@@ -1,16 +1,23 @@
 //! # symdyn-codegen
 //!
 //! Reads a robot [`Model`](symdyn_model::Model) and emits specialised,
-//! unrolled, allocation-free Rust for its kinematics and dynamics. The
-//! pipeline, one module per stage:
+//! unrolled, allocation-free Rust for its kinematics and dynamics. It
+//! depends on `symdyn-model` alone, not on the runtime. The pipeline, one
+//! module per stage:
 //!
 //! - [`expr`]: the hash-consed expression graph (sharing, folding,
 //!   differentiation, operation counts);
-//! - [`sym`], [`kinematics`], [`rnea`], [`crba`], [`christoffel`],
-//!   [`forward_dynamics`], [`energy`]: the robot's quantities built as
-//!   expressions;
-//! - [`emit`]: expressions → Rust syntax trees; [`mod@generate`]: the whole module;
-//! - [`Builder`]: the `build.rs` entry point.
+//! - [`sym`] (3-D vectors, matrices, transforms) and [`spatial`] (motion,
+//!   force, inertia, changes of frame): symbolic algebra mirroring the model's;
+//! - [`joint`]: symbolic joint models (configuration map, motion subspace);
+//!   [`params`]: the one accessor of the inertial parameters;
+//! - [`kinematics`], [`rnea`], [`crba`], [`christoffel`],
+//!   [`forward_dynamics`], [`energy`]: the robot's quantities as expressions;
+//! - [`functions`]: the table of generated functions, each with its
+//!   [`signature`] and builder;
+//! - [`emit`]: expressions → Rust syntax trees; [`mod@generate`]: the whole
+//!   module (validation, the loop over the table, header, constants);
+//! - [`Builder`]: the `build.rs` entry point; [`GenerateError`]: its errors.
 //!
 //! ```
 //! use symdyn_codegen::{generate, Options};
@@ -34,16 +41,25 @@ pub mod christoffel;
 pub mod crba;
 pub mod emit;
 pub mod energy;
+pub mod error;
 pub mod expr;
 pub mod forward_dynamics;
+pub mod functions;
 pub mod generate;
+pub mod joint;
 pub mod kinematics;
+pub mod params;
 pub mod rnea;
+pub mod signature;
 pub mod sincos;
+pub mod spatial;
 pub mod sym;
 
 pub use builder::{BuildError, Builder};
+pub use error::{GenerateError, GenerateErrorKind};
+pub use functions::{Function, FunctionDef, Lowering, Scope};
 pub use generate::{
-    CoriolisForm, Function, GENERATOR_VERSION, Generated, Lowered, Options, generate, lower,
-    sanitize_ident,
+    CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate, generate_with, lower,
+    lower_with, sanitize_ident,
 };
+pub use signature::{Arg, Dim};

@@ -1,9 +1,8 @@
 //! Small symbolic 3-D algebra over the expression graph: vectors, matrices,
-//! rigid transforms. The symbolic algorithms (`kinematics`, `rnea`, `crba`)
-//! are written with these, mirroring the numeric ones of the runtime.
+//! rigid transforms. [`crate::spatial`] builds the 6-D algebra on them.
 
 use nalgebra::{Matrix3, Vector3};
-use symdyn_model::{JointKind, RigidTransform};
+use symdyn_model::RigidTransform;
 
 use crate::expr::{Graph, Id};
 
@@ -49,9 +48,6 @@ pub trait SymOps {
     fn mm(&mut self, a: &M3, b: &M3) -> M3;
     /// `a · b` of transforms.
     fn compose(&mut self, a: &SymTransform, b: &SymTransform) -> SymTransform;
-    /// The motion of a joint with unit `axis` at coordinate `q`: rotation about
-    /// or translation along the axis.
-    fn joint_motion(&mut self, kind: JointKind, axis: &Vector3<f64>, q: Id) -> SymTransform;
 }
 
 impl SymOps for Graph {
@@ -118,35 +114,5 @@ impl SymOps for Graph {
         let rp = self.mv(&a.r, &b.p);
         let p = self.vadd(&rp, &a.p);
         SymTransform { r, p }
-    }
-    fn joint_motion(&mut self, kind: JointKind, axis: &Vector3<f64>, q: Id) -> SymTransform {
-        let one = self.one();
-        let zero = self.zero();
-        if kind == JointKind::Prismatic {
-            let a = self.v3c(axis);
-            return SymTransform {
-                r: [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
-                p: self.vscale(q, &a),
-            };
-        }
-        // Rodrigues in coefficient form, R = a aᵀ + cos q (1 − a aᵀ) + sin q [a]×:
-        // every entry is k0 + k1·cos + k2·sin with constant k's, so an axis-aligned
-        // axis folds to the familiar sparse matrix.
-        let (s, c) = (self.sin(q), self.cos(q));
-        let aat = axis * axis.transpose();
-        let skew = axis.cross_matrix();
-        let r = std::array::from_fn(|i| {
-            std::array::from_fn(|j| {
-                let delta = if i == j { 1.0 } else { 0.0 };
-                let k0 = self.constant(aat[(i, j)]);
-                let k1 = self.constant(delta - aat[(i, j)]);
-                let k2 = self.constant(skew[(i, j)]);
-                let tc = self.mul(k1, c);
-                let ts = self.mul(k2, s);
-                let t = self.add(tc, ts);
-                self.add(k0, t)
-            })
-        });
-        SymTransform { r, p: [zero; 3] }
     }
 }

@@ -40,13 +40,8 @@ pub enum ModelErrorKind {
     UnknownTip,
     /// Several leaf links and no tip named.
     AmbiguousTip,
-    /// The robot has no moving joints.
+    /// The robot has no moving joints, so there is no tip.
     NoMovingJoints,
-    /// The robot is larger than a limit (see the message).
-    TooLarge,
-    /// A joint moves no mass and no inertia about its axis, so the mass
-    /// matrix is singular and forward dynamics cannot be generated.
-    SingularMassMatrix,
     /// The model's DoF differs from the one a typed robot (`GenericRobot<N>`) was asked for.
     DofMismatch,
 }
@@ -98,8 +93,10 @@ impl fmt::Display for ModelError {
     }
 }
 
-/// Text shown on one line: control and bidirectional-override characters escaped.
-struct OneLine<'a>(&'a str);
+/// Text shown on one line: control and bidirectional-override characters
+/// escaped. Every symdyn error message is displayed through it, so a name
+/// with a newline (or a right-to-left override) cannot forge a second line.
+pub struct OneLine<'a>(pub &'a str);
 
 impl fmt::Display for OneLine<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -1,0 +1,364 @@
+//! The table of generated functions.
+//!
+//! Each entry says what a function is called, what it takes, what it
+//! returns, how it is documented and which builder computes its outputs;
+//! [`lower`](crate::lower) is a loop over the table. Adding a function is one
+//! entry here plus its builder, a `fn(&mut Lowering, tip) -> outputs` that asks
+//! the [`Lowering`] for what it needs: quantities several functions share
+//! (poses, `M`, `Γ`) are built once, on first use.
+//!
+//! A crate can also emit functions of its own without touching the table,
+//! with [`generate_with`](crate::generate_with) and a [`FunctionDef`] of its own.
+
+use nalgebra::Vector3;
+use symdyn_model::LinkFrame;
+
+use crate::error::{GenerateError, GenerateErrorKind};
+use crate::expr::Id;
+use crate::kinematics::SymModel;
+use crate::signature::{Arg, Dim};
+use crate::{CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea};
+
+/// Computes a function's outputs, flattened row-major in the order of its
+/// shape; `tip` indexes [`Lowering::tips`] (0 for robot-wide functions).
+pub type Build = fn(lowering: &mut Lowering, tip: usize) -> Result<Vec<Id>, GenerateError>;
+
+/// Whether a function exists once per tip or once per robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scope {
+    /// One per tip link: `name` for the first tip, `name_<tip>` for each
+    /// tip when there are several.
+    Tip,
+    /// One for the robot.
+    Robot,
+}
+
+/// One generated function: its name, signature, documentation and builder.
+#[derive(Clone, Copy, Debug)]
+pub struct FunctionDef {
+    /// The emitted name (per-tip functions get `_<tip>` appended).
+    pub name: &'static str,
+    /// Once per tip, or once per robot.
+    pub scope: Scope,
+    /// Needs inertial data: left out with [`Options::dynamics`](crate::Options::dynamics) off.
+    pub dynamics: bool,
+    /// The arguments, in order.
+    pub args: &'static [Arg],
+    /// The return shape: one array shape (empty for a scalar `f64`), or
+    /// several for a tuple of arrays.
+    pub shape: &'static [&'static [Dim]],
+    /// Doc comment lines; `{tip}` becomes the tip link, `{suffix}` the
+    /// function's tip suffix. The operation count is appended.
+    pub doc: &'static [&'static str],
+    /// Computes the outputs.
+    pub build: Build,
+}
+
+macro_rules! functions {
+    ($($(#[$meta:meta])* $variant:ident => $def:tt),* $(,)?) => {
+        /// A function of the table, by its emitted name (for [`Options::skip`](crate::Options::skip)).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Function {
+            $($(#[$meta])* $variant,)*
+        }
+
+        impl Function {
+            /// Every function, in emission order.
+            pub const ALL: &'static [Function] = &[$(Function::$variant),*];
+        }
+
+        /// The table: one [`FunctionDef`] per [`Function`], in emission order.
+        pub static FUNCTIONS: &[FunctionDef] = &[$(FunctionDef $def),*];
+    };
+}
+
+const Q: &[Arg] = &[Arg::Q];
+const Q_QD: &[Arg] = &[Arg::Q, Arg::Qd];
+
+functions! {
+    /// `fk` (and `fk_<tip>`).
+    Fk => {
+        name: "fk",
+        scope: Scope::Tip,
+        dynamics: false,
+        args: Q,
+        shape: &[&[Dim::Lit(4), Dim::Lit(4)]],
+        doc: &[" Base → {tip} pose: 4×4 homogeneous matrix, row-major."],
+        build: |l, tip| Ok(l.fk(tip).iter().flatten().copied().collect()),
+    },
+    /// `jacobian` (and `jacobian_<tip>`).
+    Jacobian => {
+        name: "jacobian",
+        scope: Scope::Tip,
+        dynamics: false,
+        args: Q,
+        shape: &[&[Dim::Lit(6), Dim::Nv]],
+        doc: &[
+            " Geometric Jacobian of {tip}: rows `vx vy vz wx wy wz` (velocity of the",
+            " tip origin and angular velocity, both in base axes), one column per joint.",
+        ],
+        build: |l, tip| Ok(l.jacobian(tip)),
+    },
+    /// `fk_jacobian` (and `fk_jacobian_<tip>`).
+    FkJacobian => {
+        name: "fk_jacobian",
+        scope: Scope::Tip,
+        dynamics: false,
+        args: Q,
+        shape: &[&[Dim::Lit(4), Dim::Lit(4)], &[Dim::Lit(6), Dim::Nv]],
+        doc: &[
+            " [`fk{suffix}`] and [`jacobian{suffix}`] of {tip} together, sharing their",
+            " common subexpressions (what a Jacobian IK step needs).",
+        ],
+        build: |l, tip| {
+            let mut out: Vec<Id> = l.fk(tip).iter().flatten().copied().collect();
+            out.extend(l.jacobian(tip));
+            Ok(out)
+        },
+    },
+    /// `mass_matrix`.
+    MassMatrix => {
+        name: "mass_matrix",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: Q,
+        shape: &[&[Dim::Nv, Dim::Nv]],
+        doc: &[" Joint-space mass matrix `M(q)` (symmetric positive definite)."],
+        build: |l, _| Ok(l.mass_matrix().into_iter().flatten().collect()),
+    },
+    /// `christoffel`.
+    Christoffel => {
+        name: "christoffel",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: Q,
+        shape: &[&[Dim::Nv, Dim::Nv, Dim::Nv]],
+        doc: &[
+            " Christoffel symbols of the first kind,",
+            " `Γ[i][j][k] = ½(∂m_ij/∂q_k + ∂m_ik/∂q_j − ∂m_jk/∂q_i)`.",
+        ],
+        build: |l, _| Ok(l.christoffel()),
+    },
+    /// `coriolis_matrix`.
+    CoriolisMatrix => {
+        name: "coriolis_matrix",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: Q_QD,
+        shape: &[&[Dim::Nv, Dim::Nv]],
+        doc: &[
+            " Coriolis matrix `C[i][j] = Σ_k Γ[i][j][k]·qd[k]`, so `τ = M q̈ + C q̇ + g` and",
+            " `Ṁ − 2C` is skew-symmetric.",
+        ],
+        build: build_coriolis_matrix,
+    },
+    /// `gravity`.
+    Gravity => {
+        name: "gravity",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: Q,
+        shape: &[&[Dim::Nv]],
+        doc: &[" Gravity torques `g(q) = ∂U/∂q`."],
+        build: |l, _| {
+            let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
+            Ok(rnea::rnea(&mut l.sm, &zeros, &zeros, &l.gravity))
+        },
+    },
+    /// `inverse_dynamics`.
+    InverseDynamics => {
+        name: "inverse_dynamics",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: &[&[Dim::Nv]],
+        doc: &[
+            " Inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)`, as an unrolled recursive",
+            " Newton-Euler pass.",
+        ],
+        build: |l, _| {
+            let (qd, qdd) = (l.sm.qd.clone(), l.sm.qdd.clone());
+            Ok(rnea::rnea(&mut l.sm, &qd, &qdd, &l.gravity))
+        },
+    },
+    /// `forward_dynamics`.
+    ForwardDynamics => {
+        name: "forward_dynamics",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: &[Arg::Q, Arg::Qd, Arg::Tau],
+        shape: &[&[Dim::Nv]],
+        doc: &[
+            " Forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)`: unrolled `Lᵀ D L` factorisation of the",
+            " generated `M`, no matrix inverse.",
+        ],
+        build: build_forward_dynamics,
+    },
+    /// `kinetic_energy`.
+    KineticEnergy => {
+        name: "kinetic_energy",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: Q_QD,
+        shape: &[&[]],
+        doc: &[" Kinetic energy `½ q̇ᵀ M q̇`."],
+        build: |l, _| Ok(vec![energy::kinetic_energy(&mut l.sm)]),
+    },
+    /// `potential_energy`.
+    PotentialEnergy => {
+        name: "potential_energy",
+        scope: Scope::Robot,
+        dynamics: true,
+        args: Q,
+        shape: &[&[]],
+        doc: &[" Potential energy `U(q)` in the gravity field, zero at the base origin."],
+        build: |l, _| Ok(vec![energy::potential_energy(&mut l.sm, &l.gravity)]),
+    },
+}
+
+impl Function {
+    /// The function's table entry.
+    pub fn def(self) -> &'static FunctionDef {
+        &FUNCTIONS[self as usize]
+    }
+
+    /// The emitted name (`mass_matrix`, ...).
+    pub fn name(self) -> &'static str {
+        self.def().name
+    }
+}
+
+impl std::fmt::Display for Function {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Function {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Function::ALL
+            .iter()
+            .copied()
+            .find(|f| f.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
+                format!(
+                    "unknown function \"{s}\"; functions are: {}",
+                    names.join(", ")
+                )
+            })
+    }
+}
+
+fn build_coriolis_matrix(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
+    Ok(match l.coriolis {
+        CoriolisForm::Christoffel => {
+            let gamma = l.christoffel();
+            christoffel::coriolis_matrix(&mut l.sm, &gamma)
+        }
+        CoriolisForm::Momentum => {
+            let m = l.mass_matrix();
+            christoffel::coriolis_matrix_from_momentum(&mut l.sm, &m)
+        }
+    })
+}
+
+fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
+    let qd = l.sm.qd.clone();
+    let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
+    let bias = rnea::rnea(&mut l.sm, &qd, &zeros, &l.gravity);
+    let tau = l.sm.tau.clone();
+    let rhs: Vec<Id> = tau
+        .iter()
+        .zip(&bias)
+        .map(|(&t, &b)| l.sm.g.sub(t, b))
+        .collect();
+    let m = l.mass_matrix();
+    forward_dynamics::solve_mass_matrix(&mut l.sm, &m, &rhs).map_err(|_| {
+        let model = l.sm.model;
+        GenerateError::new(
+            &model.source,
+            "robot",
+            GenerateErrorKind::SingularMassMatrix,
+            format!(
+                "the mass matrix is singular: {}, so forward dynamics cannot be generated; give the links <inertial> elements or generate kinematics only (--kinematics-only)",
+                crate::generate::massless_phrase(model)
+            ),
+        )
+    })
+}
+
+/// The state of one lowering: the graph, the options the builders need, and
+/// the quantities several functions share, each built on first use.
+pub struct Lowering<'m> {
+    /// The model in the graph.
+    pub sm: SymModel<'m>,
+    /// Gravity, base frame.
+    pub gravity: Vector3<f64>,
+    /// How the Coriolis matrix is formed.
+    pub coriolis: CoriolisForm,
+    /// The tip frames; the first is the default.
+    pub tips: Vec<LinkFrame>,
+    fk: Vec<Option<[[Id; 4]; 4]>>,
+    jacobian: Vec<Option<Vec<Id>>>,
+    mass_matrix: Option<Vec<Vec<Id>>>,
+    christoffel: Option<Vec<Id>>,
+}
+
+impl<'m> Lowering<'m> {
+    /// A lowering of `sm` for `tips`.
+    pub fn new(
+        sm: SymModel<'m>,
+        gravity: Vector3<f64>,
+        coriolis: CoriolisForm,
+        tips: Vec<LinkFrame>,
+    ) -> Self {
+        let n = tips.len();
+        Self {
+            sm,
+            gravity,
+            coriolis,
+            tips,
+            fk: vec![None; n],
+            jacobian: vec![None; n],
+            mass_matrix: None,
+            christoffel: None,
+        }
+    }
+
+    /// Base → tip pose, 4×4 row-major.
+    pub fn fk(&mut self, tip: usize) -> [[Id; 4]; 4] {
+        if self.fk[tip].is_none() {
+            self.fk[tip] = Some(self.sm.fk(&self.tips[tip]));
+        }
+        self.fk[tip].expect("just built")
+    }
+
+    /// The tip's geometric Jacobian, 6 × nv row-major.
+    pub fn jacobian(&mut self, tip: usize) -> Vec<Id> {
+        if self.jacobian[tip].is_none() {
+            let cols = self.sm.jacobian(&self.tips[tip]);
+            let rows = (0..6).flat_map(|r| cols.iter().map(move |c| c[r])).collect();
+            self.jacobian[tip] = Some(rows);
+        }
+        self.jacobian[tip].clone().expect("just built")
+    }
+
+    /// `M(q)`, nv × nv.
+    pub fn mass_matrix(&mut self) -> Vec<Vec<Id>> {
+        if self.mass_matrix.is_none() {
+            self.mass_matrix = Some(crba::mass_matrix(&mut self.sm));
+        }
+        self.mass_matrix.clone().expect("just built")
+    }
+
+    /// `Γ(q)`, flattened `i·n² + j·n + k`.
+    pub fn christoffel(&mut self) -> Vec<Id> {
+        if self.christoffel.is_none() {
+            let m = self.mass_matrix();
+            self.christoffel = Some(christoffel::christoffel(&mut self.sm, &m));
+        }
+        self.christoffel.clone().expect("just built")
+    }
+}

@@ -1,0 +1,143 @@
+//! Symbolic joint models: a [`Joint`]'s configuration map, motion subspace
+//! and the products with it that the recursive algorithms need, over the
+//! expression graph. The algorithms (`kinematics`, `rnea`, `crba`) never ask
+//! which kind a joint is; joint kinds differ only here, as in Pinocchio's
+//! `JointModel`s. Where a product has a sparse closed form for a kind (`a × a
+//! = 0` for a rotation axis), it is written out, so that the emitted code has
+//! no operation the algebra can remove.
+
+use symdyn_model::{Joint, JointKind};
+
+use crate::expr::{Graph, Id};
+use crate::spatial::{SymForce, SymInertia, SymMotion};
+use crate::sym::{SymOps, SymTransform};
+
+/// A joint of the model, seen by the symbolic algorithms.
+#[derive(Clone, Copy, Debug)]
+pub struct SymJoint<'m> {
+    /// The joint.
+    pub joint: &'m Joint,
+}
+
+impl<'m> SymJoint<'m> {
+    /// The joint model of `joint`.
+    pub fn new(joint: &'m Joint) -> Self {
+        Self { joint }
+    }
+
+    /// Parent body frame → body frame for the configuration `q` (the whole
+    /// vector; the joint reads its own coordinates from `idx_q`).
+    pub fn transform(&self, g: &mut Graph, q: &[Id]) -> SymTransform {
+        let origin = g.tc(&self.joint.origin);
+        let motion = self.joint_motion(g, &q[self.joint.q_range()]);
+        g.compose(&origin, &motion)
+    }
+
+    /// The configuration map: joint frame → body frame for the joint's own
+    /// coordinates `q_j`.
+    fn joint_motion(&self, g: &mut Graph, q_j: &[Id]) -> SymTransform {
+        let axis = &self.joint.axis;
+        let one = g.one();
+        let zero = g.zero();
+        match self.joint.kind {
+            JointKind::Prismatic => {
+                let a = g.v3c(axis);
+                SymTransform {
+                    r: [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
+                    p: g.vscale(q_j[0], &a),
+                }
+            }
+            JointKind::Revolute | JointKind::Continuous => {
+                // Rodrigues in coefficient form, R = a aᵀ + cos q (1 − a aᵀ) + sin q [a]×:
+                // every entry is k0 + k1·cos + k2·sin with constant k's, so an axis-aligned
+                // axis folds to the familiar sparse matrix.
+                let (s, c) = (g.sin(q_j[0]), g.cos(q_j[0]));
+                let aat = axis * axis.transpose();
+                let skew = axis.cross_matrix();
+                let r = std::array::from_fn(|i| {
+                    std::array::from_fn(|j| {
+                        let delta = if i == j { 1.0 } else { 0.0 };
+                        let k0 = g.constant(aat[(i, j)]);
+                        let k1 = g.constant(delta - aat[(i, j)]);
+                        let k2 = g.constant(skew[(i, j)]);
+                        let tc = g.mul(k1, c);
+                        let ts = g.mul(k2, s);
+                        let t = g.add(tc, ts);
+                        g.add(k0, t)
+                    })
+                });
+                SymTransform { r, p: [zero; 3] }
+            }
+        }
+    }
+
+    /// The motion subspace `S` in body coordinates (constant): `(a, 0)` for
+    /// a rotational joint, `(0, a)` for a prismatic one.
+    pub fn motion_subspace(&self, g: &mut Graph) -> SymMotion {
+        let axis = g.v3c(&self.joint.axis);
+        let zero = g.v3zero();
+        if self.joint.kind.is_rotational() {
+            SymMotion {
+                angular: axis,
+                linear: zero,
+            }
+        } else {
+            SymMotion {
+                angular: zero,
+                linear: axis,
+            }
+        }
+    }
+
+    /// The body's acceleration `a = a_in + S q̈ + v × (S q̇)`, where `a_in`
+    /// is the parent's acceleration and `v_in` the parent's velocity, both in
+    /// body coordinates, `v` the body's velocity, `s_qd = S q̇`, `s_qdd = S q̈`.
+    ///
+    /// The velocity product is the joint's: for `S q̇ = (a q̇, 0)` it is
+    /// `(ω_in × a q̇, v × a q̇)` (`ω × a q̇ = ω_in × a q̇` because `a × a = 0`); for
+    /// `S q̇ = (0, a q̇)` it is `(0, ω × a q̇)`.
+    pub fn accelerate(
+        &self,
+        g: &mut Graph,
+        a_in: &SymMotion,
+        v_in: &SymMotion,
+        v: &SymMotion,
+        s_qd: &SymMotion,
+        s_qdd: &SymMotion,
+    ) -> SymMotion {
+        if self.joint.kind.is_rotational() {
+            let wxs = g.cross(&v_in.angular, &s_qd.angular);
+            let t = g.vadd(&a_in.angular, &s_qdd.angular);
+            let angular = g.vadd(&t, &wxs);
+            let vxs = g.cross(&v.linear, &s_qd.angular);
+            SymMotion {
+                angular,
+                linear: g.vadd(&a_in.linear, &vxs),
+            }
+        } else {
+            let wxs = g.cross(&v.angular, &s_qd.linear);
+            let t = g.vadd(&a_in.linear, &s_qdd.linear);
+            SymMotion {
+                angular: a_in.angular,
+                linear: g.vadd(&t, &wxs),
+            }
+        }
+    }
+
+    /// `I S`: the force that a unit joint acceleration asks of inertia `c`,
+    /// `(I_o a, a × h)` for `S = (a, 0)` and `(h × a, m a)` for `S = (0, a)`.
+    pub fn inertia_times_subspace(&self, g: &mut Graph, c: &SymInertia) -> SymForce {
+        let axis = g.v3c(&self.joint.axis);
+        if self.joint.kind.is_rotational() {
+            SymForce {
+                angular: g.mv(&c.rotational, &axis),
+                linear: g.cross(&axis, &c.first_moment),
+            }
+        } else {
+            SymForce {
+                angular: g.cross(&c.first_moment, &axis),
+                linear: g.vscale(c.mass, &axis),
+            }
+        }
+    }
+}

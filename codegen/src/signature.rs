@@ -1,0 +1,106 @@
+//! The signatures of generated functions: their arguments and the shapes of
+//! their arrays, with explicit lengths.
+//!
+//! Configuration and velocity vectors are distinct lengths (`Nq`, `Nv`), so a
+//! joint kind with `nq ≠ nv` (a free-flyer's quaternion) changes sizes, not
+//! signatures. While every joint of the model has `nq = nv = 1`, both are
+//! written `DOF` in the emitted code.
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+
+/// An argument array of a generated function. Its discriminant is the
+/// argument id of the graph's [`Input`](crate::expr::Input)s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Arg {
+    /// Joint positions `q`, length `Nq`.
+    Q = 0,
+    /// Joint velocities `qd`, length `Nv`.
+    Qd = 1,
+    /// Joint accelerations `qdd`, length `Nv`.
+    Qdd = 2,
+    /// Generalised forces `tau`, length `Nv`.
+    Tau = 3,
+}
+
+impl Arg {
+    /// Every argument, in id order.
+    pub const ALL: [Arg; 4] = [Arg::Q, Arg::Qd, Arg::Qdd, Arg::Tau];
+
+    /// The id of this argument's inputs in the graph.
+    pub const fn id(self) -> u8 {
+        self as u8
+    }
+
+    /// The argument with graph id `id`.
+    pub fn from_id(id: u8) -> Arg {
+        Arg::ALL[id as usize]
+    }
+
+    /// The emitted parameter name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Arg::Q => "q",
+            Arg::Qd => "qd",
+            Arg::Qdd => "qdd",
+            Arg::Tau => "tau",
+        }
+    }
+
+    /// The parameter name as an identifier.
+    pub fn ident(self) -> Ident {
+        Ident::new(self.name(), Span::call_site())
+    }
+
+    /// The array's length.
+    pub fn len(self) -> Dim {
+        match self {
+            Arg::Q => Dim::Nq,
+            Arg::Qd | Arg::Qdd | Arg::Tau => Dim::Nv,
+        }
+    }
+}
+
+/// One dimension of an emitted array type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dim {
+    /// The configuration vector's length.
+    Nq,
+    /// The velocity vector's length (degrees of freedom).
+    Nv,
+    /// A literal size.
+    Lit(usize),
+}
+
+/// The model's vector lengths, which give [`Dim::Nq`] and [`Dim::Nv`] their sizes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sizes {
+    /// Length of `q`.
+    pub nq: usize,
+    /// Length of `qd`, `qdd`, `tau`.
+    pub nv: usize,
+}
+
+impl Dim {
+    /// The size in elements.
+    pub fn size(self, sizes: &Sizes) -> usize {
+        match self {
+            Dim::Nq => sizes.nq,
+            Dim::Nv => sizes.nv,
+            Dim::Lit(k) => k,
+        }
+    }
+
+    /// The size as written in the emitted code.
+    pub fn tokens(self) -> TokenStream {
+        match self {
+            // Every joint kind has nq = nv = 1 so far: both are the module's `DOF`.
+            Dim::Nq | Dim::Nv => quote!(DOF),
+            Dim::Lit(k) => {
+                let l = Literal::usize_unsuffixed(k);
+                quote!(#l)
+            }
+        }
+    }
+}
