@@ -354,7 +354,7 @@ fn run(text: &str) -> Result<Outcome, String> {
     let model = match Model::from_urdf_str(text, FILE) {
         Ok(m) => m,
         Err(e) => {
-            check_error(&e, FILE)?;
+            check_error(&(&e).into(), FILE)?;
             return Ok(Outcome::Refused);
         }
     };
@@ -369,7 +369,7 @@ fn run(text: &str) -> Result<Outcome, String> {
     };
     match generate(&model, &opts) {
         Err(e) => {
-            check_error(&e, FILE)?;
+            check_error(&e.into(), FILE)?;
             Ok(Outcome::Refused)
         }
         Ok(g) => {
@@ -395,8 +395,30 @@ fn idents(ts: proc_macro2::TokenStream, out: &mut Vec<String>) {
     }
 }
 
-fn check_error(e: &symdyn::runtime::ModelError, file: &str) -> Result<(), String> {
-    let shown = e.to_string();
+/// A model or generator error, as the user sees it.
+struct Shown {
+    file: String,
+    element: String,
+    problem: String,
+    shown: String,
+}
+
+impl From<&symdyn::runtime::ModelError> for Shown {
+    fn from(e: &symdyn::runtime::ModelError) -> Self {
+        let (file, element, problem) = (e.file.clone(), e.element.clone(), e.problem.clone());
+        Shown { file, element, problem, shown: e.to_string() }
+    }
+}
+
+impl From<symdyn::codegen::GenerateError> for Shown {
+    fn from(e: symdyn::codegen::GenerateError) -> Self {
+        let shown = e.to_string();
+        Shown { file: e.file, element: e.element, problem: e.problem, shown }
+    }
+}
+
+fn check_error(e: &Shown, file: &str) -> Result<(), String> {
+    let shown = &e.shown;
     if e.file != file || !shown.starts_with(&format!("{file}: ")) {
         return Err(format!("error does not name the file: {shown}"));
     }

@@ -10,7 +10,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use symdyn::codegen::{Options, generate};
+use symdyn::codegen::{GenerateError, GenerateErrorKind as G, Options, generate};
 use symdyn::runtime::{Model, ModelErrorKind as K};
 
 fn corpus(name: &str) -> PathBuf {
@@ -324,58 +324,60 @@ fn valid_edge_cases_are_accepted() {
 /// The kind of every corpus file's error, through the library.
 #[test]
 fn error_kinds() {
-    let cases: &[(&str, K)] = &[
-        ("not_xml.urdf", K::Parse),
-        ("not_urdf.urdf", K::Parse),
-        ("empty.urdf", K::Parse),
-        ("not_utf8.urdf", K::Io),
-        ("truncated.urdf", K::Parse),
-        ("second_root.urdf", K::Parse),
-        ("deep_nesting.urdf", K::Parse),
-        ("unknown_entity.urdf", K::Parse),
-        ("no_links.urdf", K::Roots),
-        ("link_without_name.urdf", K::Parse),
-        ("joint_without_child.urdf", K::Parse),
-        ("missing_link.urdf", K::MissingLink),
-        ("two_parents.urdf", K::TwoParents),
-        ("cycle.urdf", K::Cycle),
-        ("cycle_no_root.urdf", K::Cycle),
-        ("several_roots.urdf", K::Roots),
-        ("floating_joint.urdf", K::UnsupportedJoint),
-        ("planar_joint.urdf", K::UnsupportedJoint),
-        ("spherical_joint.urdf", K::UnsupportedJoint),
-        ("unknown_joint_type.urdf", K::Parse),
-        ("zero_axis.urdf", K::ZeroAxis),
-        ("nan_axis.urdf", K::NonFinite),
-        ("inf_axis.urdf", K::NonFinite),
-        ("junk_in_vector.urdf", K::Parse),
-        ("wrong_count.urdf", K::Parse),
-        ("nan_origin.urdf", K::NonFinite),
-        ("inf_origin.urdf", K::NonFinite),
-        ("nan_mass.urdf", K::NonFinite),
-        ("overflow_mass.urdf", K::NonFinite),
-        ("nan_inertia.urdf", K::NonFinite),
-        ("inf_inertia.urdf", K::NonFinite),
-        ("nan_com.urdf", K::NonFinite),
-        ("nan_limit.urdf", K::NonFinite),
-        ("inf_limit.urdf", K::NonFinite),
-        ("nan_velocity.urdf", K::NonFinite),
-        ("negative_velocity.urdf", K::InvalidLimits),
-        ("limits_reversed.urdf", K::InvalidLimits),
-        ("negative_mass.urdf", K::InvalidInertia),
-        ("inertia_not_psd.urdf", K::InvalidInertia),
-        ("inertia_triangle.urdf", K::InvalidInertia),
-        ("mimic.urdf", K::Mimic),
-        ("duplicate_link.urdf", K::DuplicateName),
-        ("duplicate_joint.urdf", K::DuplicateName),
-        ("two_origins.urdf", K::Parse),
-        ("no_moving_joints.urdf", K::NoMovingJoints),
-        ("massless.urdf", K::SingularMassMatrix),
-        ("overflow_energy.urdf", K::NonFinite),
-        ("does_not_exist.urdf", K::Io),
+    // Model kinds come from loading, generator kinds from generating.
+    let cases: &[(&str, G)] = &[
+        ("not_xml.urdf", G::Model(K::Parse)),
+        ("not_urdf.urdf", G::Model(K::Parse)),
+        ("empty.urdf", G::Model(K::Parse)),
+        ("not_utf8.urdf", G::Model(K::Io)),
+        ("truncated.urdf", G::Model(K::Parse)),
+        ("second_root.urdf", G::Model(K::Parse)),
+        ("deep_nesting.urdf", G::Model(K::Parse)),
+        ("unknown_entity.urdf", G::Model(K::Parse)),
+        ("no_links.urdf", G::Model(K::Roots)),
+        ("link_without_name.urdf", G::Model(K::Parse)),
+        ("joint_without_child.urdf", G::Model(K::Parse)),
+        ("missing_link.urdf", G::Model(K::MissingLink)),
+        ("two_parents.urdf", G::Model(K::TwoParents)),
+        ("cycle.urdf", G::Model(K::Cycle)),
+        ("cycle_no_root.urdf", G::Model(K::Cycle)),
+        ("several_roots.urdf", G::Model(K::Roots)),
+        ("floating_joint.urdf", G::Model(K::UnsupportedJoint)),
+        ("planar_joint.urdf", G::Model(K::UnsupportedJoint)),
+        ("spherical_joint.urdf", G::Model(K::UnsupportedJoint)),
+        ("unknown_joint_type.urdf", G::Model(K::Parse)),
+        ("zero_axis.urdf", G::Model(K::ZeroAxis)),
+        ("nan_axis.urdf", G::Model(K::NonFinite)),
+        ("inf_axis.urdf", G::Model(K::NonFinite)),
+        ("junk_in_vector.urdf", G::Model(K::Parse)),
+        ("wrong_count.urdf", G::Model(K::Parse)),
+        ("nan_origin.urdf", G::Model(K::NonFinite)),
+        ("inf_origin.urdf", G::Model(K::NonFinite)),
+        ("nan_mass.urdf", G::Model(K::NonFinite)),
+        ("overflow_mass.urdf", G::Model(K::NonFinite)),
+        ("nan_inertia.urdf", G::Model(K::NonFinite)),
+        ("inf_inertia.urdf", G::Model(K::NonFinite)),
+        ("nan_com.urdf", G::Model(K::NonFinite)),
+        ("nan_limit.urdf", G::Model(K::NonFinite)),
+        ("inf_limit.urdf", G::Model(K::NonFinite)),
+        ("nan_velocity.urdf", G::Model(K::NonFinite)),
+        ("negative_velocity.urdf", G::Model(K::InvalidLimits)),
+        ("limits_reversed.urdf", G::Model(K::InvalidLimits)),
+        ("negative_mass.urdf", G::Model(K::InvalidInertia)),
+        ("inertia_not_psd.urdf", G::Model(K::InvalidInertia)),
+        ("inertia_triangle.urdf", G::Model(K::InvalidInertia)),
+        ("mimic.urdf", G::Model(K::Mimic)),
+        ("duplicate_link.urdf", G::Model(K::DuplicateName)),
+        ("duplicate_joint.urdf", G::Model(K::DuplicateName)),
+        ("two_origins.urdf", G::Model(K::Parse)),
+        ("no_moving_joints.urdf", G::NoMovingJoints),
+        ("massless.urdf", G::SingularMassMatrix),
+        ("overflow_energy.urdf", G::NonFinite),
+        ("does_not_exist.urdf", G::Model(K::Io)),
     ];
     for &(name, kind) in cases {
         let err = Model::from_urdf_file(corpus(name))
+            .map_err(GenerateError::from)
             .and_then(|m| generate(&m, &Options::default()).map(|_| ()))
             .expect_err(name);
         assert_eq!(err.kind, kind, "{name}: {err}");
@@ -395,6 +397,7 @@ fn error_kinds() {
 
     let model = Model::from_urdf_file(corpus("tip_target.urdf")).unwrap();
     for (tip, kind) in [("nope", K::UnknownTip), ("mount", K::UnknownTip)] {
+        let kind = G::Model(kind);
         let opts = Options {
             tips: vec![tip.into()],
             ..Options::default()
@@ -404,7 +407,7 @@ fn error_kinds() {
     let big = Model::from_urdf_str(&chain(65), "chain65.urdf").unwrap();
     assert_eq!(
         generate(&big, &Options::default()).unwrap_err().kind,
-        K::TooLarge
+        G::TooLarge
     );
 }
 
