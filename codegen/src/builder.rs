@@ -101,7 +101,9 @@ impl Builder {
         self
     }
 
-    /// Emit `libm` calls for `#![no_std]` crates (which then depend on `libm`).
+    /// Emit code for `#![no_std]` crates: `libm` for square roots and, with
+    /// fast trig off, for sin/cos (which the crate then depends on); with the
+    /// default fast trig the module's own `sincos` needs only `core`.
     pub fn no_std(mut self, yes: bool) -> Self {
         self.options.no_std = yes;
         self
