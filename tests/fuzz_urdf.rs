@@ -406,14 +406,24 @@ struct Shown {
 impl From<&symdyn::runtime::ModelError> for Shown {
     fn from(e: &symdyn::runtime::ModelError) -> Self {
         let (file, element, problem) = (e.file.clone(), e.element.clone(), e.problem.clone());
-        Shown { file, element, problem, shown: e.to_string() }
+        Shown {
+            file,
+            element,
+            problem,
+            shown: e.to_string(),
+        }
     }
 }
 
 impl From<symdyn::codegen::GenerateError> for Shown {
     fn from(e: symdyn::codegen::GenerateError) -> Self {
         let shown = e.to_string();
-        Shown { file: e.file, element: e.element, problem: e.problem, shown }
+        Shown {
+            file: e.file,
+            element: e.element,
+            problem: e.problem,
+            shown,
+        }
     }
 }
 

@@ -339,7 +339,9 @@ impl<'m> Lowering<'m> {
     pub fn jacobian(&mut self, tip: usize) -> Vec<Id> {
         if self.jacobian[tip].is_none() {
             let cols = self.sm.jacobian(&self.tips[tip]);
-            let rows = (0..6).flat_map(|r| cols.iter().map(move |c| c[r])).collect();
+            let rows = (0..6)
+                .flat_map(|r| cols.iter().map(move |c| c[r]))
+                .collect();
             self.jacobian[tip] = Some(rows);
         }
         self.jacobian[tip].clone().expect("just built")

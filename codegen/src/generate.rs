@@ -9,9 +9,9 @@ use symdyn_model::Model;
 
 use crate::emit::{EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
 use crate::error::{GenerateError, GenerateErrorKind};
+pub use crate::functions::Function;
 use crate::functions::{FUNCTIONS, FunctionDef, Lowering, Scope};
 use crate::kinematics::SymModel;
-pub use crate::functions::Function;
 
 /// The generator's version, written into every header.
 pub const GENERATOR_VERSION: &str = env!("CARGO_PKG_VERSION");

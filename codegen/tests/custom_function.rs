@@ -72,7 +72,12 @@ fn extra_functions_are_emitted_evaluated_and_leave_the_rest_unchanged() {
         assert_eq!(names, expected, "{name}");
         for f in &plain.functions {
             let w = with.functions.iter().find(|w| w.name == f.name).unwrap();
-            assert_eq!((w.ops, w.statements), (f.ops, f.statements), "{name}: {}", f.name);
+            assert_eq!(
+                (w.ops, w.statements),
+                (f.ops, f.statements),
+                "{name}: {}",
+                f.name
+            );
         }
     }
 }

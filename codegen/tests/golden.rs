@@ -36,7 +36,10 @@ fn variants(tips: &[&str]) -> Vec<(&'static str, Options)> {
         ("default", base.clone()),
         ("no_std", with(&|o| o.no_std = true)),
         ("kinematics_only", with(&|o| o.dynamics = false)),
-        ("coriolis_momentum", with(&|o| o.coriolis = CoriolisForm::Momentum)),
+        (
+            "coriolis_momentum",
+            with(&|o| o.coriolis = CoriolisForm::Momentum),
+        ),
         (
             "skip",
             with(&|o| o.skip = vec![Function::Christoffel, Function::CoriolisMatrix]),

@@ -66,4 +66,3 @@ impl Inertia {
         self.inertia + (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * self.mass
     }
 }
-

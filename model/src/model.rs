@@ -198,4 +198,3 @@ impl Model {
             .collect()
     }
 }
-

@@ -112,4 +112,3 @@ fn snap_unit(x: f64) -> f64 {
     }
     x
 }
-

@@ -29,9 +29,9 @@
 
 use nalgebra::Matrix6;
 
-use symdyn_model::{Model, RigidTransform};
 use crate::robot::{JointMatrix, JointVector};
 use symdyn_model::{Force, Motion, SpatialInertia};
+use symdyn_model::{Model, RigidTransform};
 
 /// The Coriolis matrix `C(q, q̇)` with `C_ij = Σ_k Γ_ijk q̇_k` (Christoffel
 /// symbols of the first kind), so that `τ = M q̈ + C q̇ + g` and `Ṁ = C + Cᵀ`.

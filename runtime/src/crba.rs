@@ -1,8 +1,8 @@
 //! The composite-rigid-body algorithm for the joint-space mass matrix
 //! (Featherstone, *Rigid Body Dynamics Algorithms*, §6.2), for kinematic trees.
 
-use symdyn_model::{Model, RigidTransform};
 use crate::robot::{JointMatrix, JointVector};
+use symdyn_model::{Model, RigidTransform};
 use symdyn_model::{Motion, SpatialInertia};
 
 /// The joint-space mass matrix `M(q)`, symmetric positive semi-definite

@@ -4,8 +4,8 @@
 use nalgebra::Vector3;
 
 use crate::kinematics::body_poses;
-use symdyn_model::Model;
 use crate::robot::JointVector;
+use symdyn_model::Model;
 use symdyn_model::{Motion, SpatialInertia};
 
 /// Kinetic energy `T = ½ Σ_b v_bᵀ I_b v_b`, summed over the bodies' spatial

@@ -12,9 +12,9 @@ use core::fmt;
 use nalgebra::{Cholesky, Vector3};
 
 use crate::crba::crba;
-use symdyn_model::Model;
 use crate::rnea::nonlinear_effects;
 use crate::robot::{JointMatrix, JointVector};
+use symdyn_model::Model;
 
 /// Why forward dynamics has no unique answer.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,11 +2,11 @@
 
 use nalgebra::Vector3;
 
-use symdyn_model::{ModelError, ModelErrorKind};
 use crate::forward_dynamics::ForwardDynamicsError;
-use symdyn_model::{LinkFrame, Model, RigidTransform};
 use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
 use crate::{coriolis, crba, energy, forward_dynamics, kinematics, rnea};
+use symdyn_model::{LinkFrame, Model, RigidTransform};
+use symdyn_model::{ModelError, ModelErrorKind};
 
 /// Default gravity in the base frame, m/s².
 pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];

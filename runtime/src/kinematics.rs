@@ -2,8 +2,8 @@
 
 use nalgebra::Vector3;
 
-use symdyn_model::{JointKind, LinkFrame, Model, RigidTransform};
 use crate::robot::{Jacobian, JointVector};
+use symdyn_model::{JointKind, LinkFrame, Model, RigidTransform};
 
 /// Base-frame pose of every body at `q` (body `i` after joint `i`'s motion).
 pub fn body_poses<const N: usize>(model: &Model, q: &JointVector<N>) -> [RigidTransform; N] {

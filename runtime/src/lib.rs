@@ -36,10 +36,10 @@ pub mod trajectory;
 
 /// The robot model this crate's algorithms run on (re-exported `symdyn-model`).
 pub use symdyn_model as model;
+pub use symdyn_model::spatial;
 /// Random robots for property tests (re-exported `symdyn_model::testing`).
 #[cfg(feature = "testing")]
 pub use symdyn_model::{dispatch_dof, testing};
-pub use symdyn_model::spatial;
 
 pub use coriolis::{christoffel, coriolis_matrix};
 pub use crba::crba;
@@ -47,9 +47,9 @@ pub use energy::{kinetic_energy, potential_energy};
 pub use forward_dynamics::{ForwardDynamicsError, forward_dynamics, try_forward_dynamics};
 pub use generic::GenericRobot;
 pub use ik::{IkError, IkSolution, IkSolver};
+pub use rnea::{generalized_gravity, nonlinear_effects, rnea};
+pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
 pub use symdyn_model::{
     Force, Inertia, Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind, Motion,
     RigidTransform, SpatialInertia,
 };
-pub use rnea::{generalized_gravity, nonlinear_effects, rnea};
-pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};

@@ -3,9 +3,9 @@
 
 use nalgebra::Vector3;
 
-use symdyn_model::{Model, RigidTransform};
 use crate::robot::JointVector;
 use symdyn_model::{Force, Motion, SpatialInertia};
+use symdyn_model::{Model, RigidTransform};
 
 /// Inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` by the recursive
 /// Newton–Euler algorithm.

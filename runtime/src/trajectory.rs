@@ -30,8 +30,8 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::control::{JointTarget, Reference};
 use crate::ik::{self, IkError, IkSolver, Tolerances};
-use symdyn_model::RigidTransform;
 use crate::robot::{Jacobian, JointVector, Kinematics};
+use symdyn_model::RigidTransform;
 
 /// Time derivative of the geometric Jacobian, `J̇ = Σ_k ∂J/∂q_k q̇_k`, from the
 /// Jacobian itself (base axes, rows `[v; ω]`, at a point fixed in the tip body).

@@ -2,9 +2,9 @@
 
 use nalgebra::{SMatrix, Vector3};
 
-use symdyn_model::RigidTransform;
 use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
 use crate::trajectory::jacobian_dot;
+use symdyn_model::RigidTransform;
 
 /// A model whose gravity is scaled: `ĝ = α g`, `Û = α U`; mass and Coriolis
 /// matrices unchanged. As a controller's model with `α ≠ 1` it is the

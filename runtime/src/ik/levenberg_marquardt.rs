@@ -10,8 +10,8 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, limited_step,
     prepare, rotational_joints,
 };
-use symdyn_model::RigidTransform;
 use crate::robot::{Jacobian, JointVector, Kinematics};
+use symdyn_model::RigidTransform;
 
 /// Levenberg-Marquardt IK (Sugihara 2011, "Solvability-unconcerned inverse
 /// kinematics by the Levenberg-Marquardt method"), the crate's default.

@@ -54,9 +54,9 @@ pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error}
 pub use pseudo_inverse::PseudoInverse;
 pub use rng::SplitMix64;
 
-use symdyn_model::RigidTransform;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
+use symdyn_model::RigidTransform;
 
 /// How far a target rotation may be from orthonormal (`max |RᵀR − I|`) and its
 /// determinant from 1 before it is refused.

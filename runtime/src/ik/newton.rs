@@ -8,9 +8,9 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, enforce_limits,
     prepare, rotational_joints,
 };
-use symdyn_model::RigidTransform;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
+use symdyn_model::RigidTransform;
 
 /// Newton-Raphson IK (lecture tasks 1 and 2): `q ← q + κ J⁺ e`.
 ///

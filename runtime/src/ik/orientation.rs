@@ -15,9 +15,9 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use symdyn_model::RigidTransform;
 use crate::robot::Jacobian;
 use crate::so3;
+use symdyn_model::RigidTransform;
 
 /// Which orientation error the Newton-Raphson solver uses (lecture tasks 1 and 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
