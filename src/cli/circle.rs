@@ -7,9 +7,8 @@
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write as _};
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use clap::{Args, ValueEnum};
 use nalgebra::Vector3;
@@ -23,10 +22,13 @@ use symdyn::runtime::simulate::{Integrator, SimConfig, Simulator, State};
 use symdyn::runtime::trajectory::{
     CartesianPath, Circle, PathOptions, Plane, pose_error, solve_path,
 };
-use symdyn::runtime::{Dynamics, GenericRobot, JointVector, Model, so3};
+use symdyn::runtime::{Dynamics, JointVector, so3};
 
+use super::CliError;
+use super::args::{IntegratorArg, check_positive};
 use super::plot::{LinePlot, PALETTE, Series};
-use super::{CliError, load_model};
+use super::progress::Progress;
+use super::robot::{RobotInfo, Selected, joint_vector, select};
 
 /// Which controller tracks the path.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -60,24 +62,6 @@ pub enum PlaneArg {
     Zx,
     /// The base x-y plane (horizontal).
     Xy,
-}
-
-/// The integrator.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum IntegratorArg {
-    /// Classical Runge–Kutta, 4th order.
-    Rk4,
-    /// Semi-implicit Euler, 1st order.
-    Euler,
-}
-
-impl From<IntegratorArg> for Integrator {
-    fn from(a: IntegratorArg) -> Self {
-        match a {
-            IntegratorArg::Rk4 => Integrator::Rk4,
-            IntegratorArg::Euler => Integrator::SemiImplicitEuler,
-        }
-    }
 }
 
 #[derive(Args, Debug)]
@@ -148,204 +132,6 @@ pub struct CircleArgs {
     #[arg(long)]
     no_plots: bool,
 }
-
-// ---------------------------------------------------------------------------
-// Robot selection, shared with `simulate`.
-
-/// What a command needs to know about the robot beyond its traits.
-#[derive(Debug, Clone)]
-pub struct RobotInfo<const N: usize> {
-    /// Display name.
-    pub name: String,
-    /// Effort limits from the URDF (`inf` where none is given).
-    pub effort: JointVector<N>,
-    /// Default IK seed.
-    pub seed: JointVector<N>,
-}
-
-/// A robot with dynamics, by DoF.
-pub enum Selected {
-    /// The generated UR5e.
-    Ur5e(RobotInfo<6>),
-    /// The generated Panda.
-    Panda(RobotInfo<7>),
-    /// A 6-DoF URDF with generic dynamics.
-    Generic6(Box<GenericRobot<6>>, RobotInfo<6>),
-    /// A 7-DoF URDF with generic dynamics.
-    Generic7(Box<GenericRobot<7>>, RobotInfo<7>),
-}
-
-fn info<const N: usize>(model: &Model, seed: Option<[f64; N]>) -> RobotInfo<N> {
-    let effort = JointVector::from_fn(|i, _| {
-        let e = model.joints[i].effort_limit;
-        if e.is_finite() && e > 0.0 {
-            e
-        } else {
-            f64::INFINITY
-        }
-    });
-    let seed = seed.map(JointVector::from).unwrap_or_else(|| {
-        JointVector::from_fn(|i, _| {
-            let (lo, hi) = (model.joints[i].lower, model.joints[i].upper);
-            if lo.is_finite() && hi.is_finite() {
-                0.5 * (lo + hi)
-            } else {
-                0.0
-            }
-        })
-    });
-    RobotInfo {
-        name: model.name.clone(),
-        effort,
-        seed,
-    }
-}
-
-/// The lecture's IK example seed (UR5e, REP-103 base).
-pub const UR5E_LECTURE_SEED: [f64; 6] = [0.0, PI / 6.0, -2.0 * PI / 3.0, 0.0, -PI / 2.0, 0.0];
-/// Franka's "ready" pose.
-pub const PANDA_READY: [f64; 7] = [
-    0.0,
-    -PI / 4.0,
-    0.0,
-    -3.0 * PI / 4.0,
-    0.0,
-    PI / 2.0,
-    PI / 4.0,
-];
-
-/// Picks the robot: a bundled one with generated dynamics, or a 6/7-DoF URDF.
-pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Selected, CliError> {
-    if let Some(path) = urdf {
-        let model = Model::from_urdf_file(path)?;
-        return match model.dof() {
-            6 => {
-                let i = info::<6>(&model, None);
-                Ok(Selected::Generic6(
-                    Box::new(GenericRobot::new(model, tip)?),
-                    i,
-                ))
-            }
-            7 => {
-                let i = info::<7>(&model, None);
-                Ok(Selected::Generic7(
-                    Box::new(GenericRobot::new(model, tip)?),
-                    i,
-                ))
-            }
-            n => Err(format!(
-                "{} has {n} moving joints; this command needs a 6- or 7-DoF arm",
-                path.display()
-            )
-            .into()),
-        };
-    }
-    let model = load_model(Some(robot), None)?;
-    match robot {
-        "ur5e" => Ok(Selected::Ur5e(info(&model, Some(UR5E_LECTURE_SEED)))),
-        "panda" => Ok(Selected::Panda(info(&model, Some(PANDA_READY)))),
-        other => Err(format!(
-            "robot \"{other}\" has {} moving joints; this command needs a 6- or 7-DoF arm \
-             (bundled: ur5e, panda; or --urdf FILE)",
-            model.dof()
-        )
-        .into()),
-    }
-}
-
-/// Parses a per-joint vector given on the command line.
-pub fn joint_vector<const N: usize>(
-    values: &[f64],
-    what: &str,
-) -> Result<JointVector<N>, CliError> {
-    if values.len() != N {
-        return Err(format!(
-            "{what} needs {N} values (one per joint), got {}",
-            values.len()
-        )
-        .into());
-    }
-    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
-        return Err(format!("{what} contains a non-finite value {v}").into());
-    }
-    Ok(JointVector::from_column_slice(values))
-}
-
-/// Checks that `x` is finite and positive (or non-negative).
-pub fn check_positive(name: &str, x: f64, allow_zero: bool) -> Result<(), CliError> {
-    let ok = x.is_finite() && (x > 0.0 || (allow_zero && x == 0.0));
-    if ok {
-        Ok(())
-    } else if allow_zero {
-        Err(format!("--{name} must be finite and non-negative, got {x}").into())
-    } else {
-        Err(format!("--{name} must be finite and positive, got {x}").into())
-    }
-}
-
-// ---------------------------------------------------------------------------
-// Progress on a terminal.
-
-/// A one-line progress indicator on stderr, shown only when stderr is a
-/// terminal and the work takes long enough to be worth it.
-pub struct Progress {
-    label: &'static str,
-    total: usize,
-    enabled: bool,
-    started: Instant,
-    last: Instant,
-    shown: bool,
-}
-
-impl Progress {
-    /// Progress over `total` units of work.
-    pub fn new(label: &'static str, total: usize) -> Self {
-        let now = Instant::now();
-        Self {
-            label,
-            total: total.max(1),
-            enabled: std::io::stderr().is_terminal(),
-            started: now,
-            last: now,
-            shown: false,
-        }
-    }
-
-    /// `done` units finished.
-    pub fn update(&mut self, done: usize) {
-        if !self.enabled {
-            return;
-        }
-        let now = Instant::now();
-        // Nothing for short runs; then at most 10 redraws a second.
-        if now - self.started < Duration::from_millis(300)
-            || now - self.last < Duration::from_millis(100)
-        {
-            return;
-        }
-        self.last = now;
-        self.shown = true;
-        let pct = 100.0 * done as f64 / self.total as f64;
-        let width = 30;
-        let filled = ((pct / 100.0) * width as f64) as usize;
-        let bar: String = "#".repeat(filled.min(width)) + &"-".repeat(width - filled.min(width));
-        let mut err = std::io::stderr();
-        let _ = write!(err, "\r{:<14} [{bar}] {pct:5.1} %", self.label);
-        let _ = err.flush();
-    }
-
-    /// Clears the line.
-    pub fn finish(&mut self) {
-        if self.shown {
-            let mut err = std::io::stderr();
-            let _ = write!(err, "\r{:60}\r", "");
-            let _ = err.flush();
-            self.shown = false;
-        }
-    }
-}
-
-// ---------------------------------------------------------------------------
 
 /// One row of circle.csv.
 struct Row<const N: usize> {

@@ -3,11 +3,14 @@
 use clap::{Parser, Subcommand};
 use symdyn::runtime::Model;
 
+mod args;
 mod circle;
 mod generate;
 mod ik;
 mod info;
 mod plot;
+mod progress;
+mod robot;
 mod simulate;
 
 /// Robot kinematics and dynamics generated from URDF.

@@ -20,10 +20,10 @@ use symdyn::runtime::simulate::{SimConfig, Simulator, State};
 use symdyn::runtime::{Dynamics, JointVector};
 
 use super::CliError;
-use super::circle::{
-    IntegratorArg, Progress, RobotInfo, Selected, check_positive, joint_vector, select,
-};
+use super::args::{IntegratorArg, check_positive};
 use super::plot::{LinePlot, PALETTE, Series};
+use super::progress::Progress;
+use super::robot::{RobotInfo, Selected, joint_vector, select};
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
