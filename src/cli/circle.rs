@@ -14,10 +14,7 @@ use clap::{Args, ValueEnum};
 use nalgebra::Vector3;
 use plotters::style::RGBColor;
 use symdyn::generated::{Panda, Ur5e};
-use symdyn::runtime::control::{
-    ComputedTorque, Controller, Gains, PdGravity, Pid, PidGains, Reference, ScaledGravity,
-    WithPayload,
-};
+use symdyn::runtime::control::{Reference, ScaledGravity, WithPayload};
 use symdyn::runtime::simulate::{Integrator, SimConfig, Simulator, State};
 use symdyn::runtime::trajectory::{
     CartesianPath, Circle, PathOptions, Plane, pose_error, solve_path,
@@ -26,30 +23,10 @@ use symdyn::runtime::{Dynamics, JointVector, so3};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive};
+use super::controller::{self, ControllerGains, ControllerKind, Tuning};
 use super::plot::{LinePlot, PALETTE, Series};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
-
-/// Which controller tracks the path.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ControllerKind {
-    /// Gravity-compensated PD, τ = ĝ(q) + K e + D ė (no feed-forward).
-    Pd,
-    /// PD + ĝ plus a clamped integral term.
-    Pid,
-    /// Computed torque with feed-forward, τ = M(q)(q̈_d + Kp e + Kd ė) + C q̇ + g.
-    Ct,
-}
-
-impl ControllerKind {
-    fn describe(self) -> &'static str {
-        match self {
-            ControllerKind::Pd => "PD + gravity compensation",
-            ControllerKind::Pid => "PID + gravity compensation (clamped integral)",
-            ControllerKind::Ct => "computed torque with feed-forward",
-        }
-    }
-}
 
 /// The drawing plane.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -250,28 +227,13 @@ where
     let plant = WithPayload::new(robot.clone(), a.payload);
     let model = ScaledGravity::new(robot.clone(), a.gravity_scale);
     let q0 = path.q[0];
-    let mut controller: Box<dyn Controller<N> + '_> = match a.controller {
-        ControllerKind::Ct => Box::new(ComputedTorque::new(
-            &model,
-            &path,
-            Gains::from_natural_frequency(a.omega, a.zeta),
-        )),
-        ControllerKind::Pd => Box::new(PdGravity::new(
-            &model,
-            &path,
-            Gains::for_pose(&model, &q0, a.omega, a.zeta),
-        )),
-        ControllerKind::Pid => {
-            let cap = info
-                .effort
-                .map(|e| if e.is_finite() { 0.5 * e } else { 1e3 });
-            Box::new(Pid::new(
-                &model,
-                &path,
-                PidGains::from_mass_matrix(&model.mass_matrix(&q0), a.omega, a.zeta, 0.25, cap),
-            ))
-        }
+    let tuning = Tuning {
+        omega: a.omega,
+        zeta: a.zeta,
+        ki: 0.25,
     };
+    let gains = ControllerGains::at_pose(&model, &q0, &info.effort, tuning);
+    let mut controller = controller::build(a.controller, &model, &path, &gains);
     let limits = (!a.no_torque_limits).then_some(info.effort);
     let config = SimConfig {
         dt: a.dt,

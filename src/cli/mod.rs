@@ -5,6 +5,7 @@ use symdyn::runtime::Model;
 
 mod args;
 mod circle;
+mod controller;
 mod generate;
 mod ik;
 mod info;

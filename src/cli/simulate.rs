@@ -13,14 +13,14 @@ use std::path::PathBuf;
 use clap::Args;
 use symdyn::generated::{Panda, Ur5e};
 use symdyn::runtime::control::{
-    ComputedTorque, Controller, Gains, JointTarget, PdGravity, Pid, PidGains, ScaledGravity,
-    WithPayload, predicted_steady_state_error,
+    JointTarget, ScaledGravity, WithPayload, predicted_steady_state_error,
 };
 use symdyn::runtime::simulate::{SimConfig, Simulator, State};
 use symdyn::runtime::{Dynamics, JointVector};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive};
+use super::controller::{self, ControllerGains, ControllerKind, Tuning};
 use super::plot::{LinePlot, PALETTE, Series};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
@@ -81,27 +81,20 @@ pub struct SimulateArgs {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Law {
-    Pd,
-    Pid,
-    Ct,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
 enum Mismatch {
     None,
     Scale,
     Payload,
 }
 
-const EXPERIMENTS: [(Law, Mismatch); 7] = [
-    (Law::Pd, Mismatch::None),
-    (Law::Pd, Mismatch::Scale),
-    (Law::Pd, Mismatch::Payload),
-    (Law::Pid, Mismatch::Scale),
-    (Law::Pid, Mismatch::Payload),
-    (Law::Ct, Mismatch::None),
-    (Law::Ct, Mismatch::Payload),
+const EXPERIMENTS: [(ControllerKind, Mismatch); 7] = [
+    (ControllerKind::Pd, Mismatch::None),
+    (ControllerKind::Pd, Mismatch::Scale),
+    (ControllerKind::Pd, Mismatch::Payload),
+    (ControllerKind::Pid, Mismatch::Scale),
+    (ControllerKind::Pid, Mismatch::Payload),
+    (ControllerKind::Ct, Mismatch::None),
+    (ControllerKind::Ct, Mismatch::Payload),
 ];
 
 struct Outcome<const N: usize> {
@@ -152,13 +145,13 @@ where
     let start =
         hold + JointVector::<N>::from_fn(|i, _| if i % 2 == 0 { a.offset } else { -a.offset });
     let target = JointTarget::hold(hold);
-    let pd_gains = Gains::for_pose(robot, &hold, a.omega, a.zeta);
-    let cap = info
-        .effort
-        .map(|e| if e.is_finite() { 0.5 * e } else { 1e3 });
-    let pid_gains =
-        PidGains::from_mass_matrix(&robot.mass_matrix(&hold), a.omega, a.zeta, a.ki, cap);
-    let ct_gains = Gains::from_natural_frequency(a.omega, a.zeta);
+    let tuning = Tuning {
+        omega: a.omega,
+        zeta: a.zeta,
+        ki: a.ki,
+    };
+    // The model's mass matrix is the robot's: only gravity is scaled.
+    let gains = ControllerGains::at_pose(robot, &hold, &info.effort, tuning);
     let limits = (!a.no_torque_limits).then_some(info.effort);
     let config = SimConfig {
         dt: a.dt,
@@ -189,32 +182,21 @@ where
         );
         let g_true = plant.gravity(&hold);
         let g_model = model.gravity(&hold);
-        let (mut controller, predicted): (Box<dyn Controller<N> + '_>, JointVector<N>) = match law {
-            Law::Pd => (
-                Box::new(PdGravity::new(&model, target, pd_gains)),
-                predicted_steady_state_error(&pd_gains.kp, &g_true, &g_model),
-            ),
-            Law::Pid => (
-                Box::new(Pid::new(&model, target, pid_gains)),
-                JointVector::zeros(),
-            ),
-            Law::Ct => {
-                // At rest M̂ Kp e + ĝ = g, so e = Kp⁻¹ M̂⁻¹ (g − ĝ).
-                let m = model.mass_matrix(&hold);
-                let pred = m
-                    .cholesky()
-                    .map(|c| c.solve(&(g_true - g_model)).component_div(&ct_gains.kp))
-                    .unwrap_or_else(|| JointVector::repeat(f64::NAN));
-                (
-                    Box::new(ComputedTorque::new(&model, target, ct_gains)),
-                    pred,
-                )
-            }
+        let mut controller = controller::build(law, &model, target, &gains);
+        let predicted = match law {
+            ControllerKind::Pd => predicted_steady_state_error(&gains.pd.kp, &g_true, &g_model),
+            ControllerKind::Pid => JointVector::zeros(),
+            // At rest M̂ Kp e + ĝ = g, so e = Kp⁻¹ M̂⁻¹ (g − ĝ).
+            ControllerKind::Ct => model
+                .mass_matrix(&hold)
+                .cholesky()
+                .map(|c| c.solve(&(g_true - g_model)).component_div(&gains.ct.kp))
+                .unwrap_or_else(|| JointVector::repeat(f64::NAN)),
         };
         let law_name = match law {
-            Law::Pd => "PD + ĝ",
-            Law::Pid => "PID + ĝ",
-            Law::Ct => "computed torque",
+            ControllerKind::Pd => "PD + ĝ",
+            ControllerKind::Pid => "PID + ĝ",
+            ControllerKind::Ct => "computed torque",
         };
         let mismatch_name = match mismatch {
             Mismatch::None => "exact model".to_string(),
@@ -320,7 +302,7 @@ where
          PID Ki_i = {} M_ii ω³ with |Ki ∫e| ≤ ½ effort; CT Kp = ω², Kd = 2ζω",
         a.omega,
         a.zeta,
-        pd_gains.kp.as_slice(),
+        gains.pd.kp.as_slice(),
         a.ki
     );
     let _ = writeln!(
