@@ -4,29 +4,32 @@
 //! sample, `q̇ = J⁺ẋ`, `q̈ = J⁺(ẍ − J̇q̇)` for feed-forward), the generated
 //! dynamics simulate the arm, the chosen controller tracks the joint path,
 //! and the run is summarised in a table, a CSV file and plots.
+//!
+//! [`run_robot`] reads top to bottom: check the arguments ([`Task`]), plan
+//! the joint path by IK ([`Plan`]), simulate the closed loop ([`Run`]),
+//! measure both ([`Metrics`]), and report ([`report`]).
 
 use std::f64::consts::PI;
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
 use nalgebra::Vector3;
-use plotters::style::RGBColor;
 use symdyn::generated::{Panda, Ur5e};
 use symdyn::runtime::control::{Reference, ScaledGravity, WithPayload};
-use symdyn::runtime::simulate::{Integrator, SimConfig, Simulator, State};
+use symdyn::runtime::simulate::{Sample, SimConfig, SimError, Simulator, State};
 use symdyn::runtime::trajectory::{
-    CartesianPath, Circle, PathOptions, Plane, pose_error, solve_path,
+    CartesianPath, Circle, JointPath, PathOptions, Plane, pose_error, solve_path,
 };
-use symdyn::runtime::{Dynamics, JointVector, so3};
+use symdyn::runtime::{Dynamics, JointVector, Kinematics, so3};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive};
 use super::controller::{self, ControllerGains, ControllerKind, Tuning};
-use super::plot::{LinePlot, PALETTE, Series};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
+
+mod report;
 
 /// The drawing plane.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -110,25 +113,87 @@ pub struct CircleArgs {
     no_plots: bool,
 }
 
-/// One row of circle.csv.
-struct Row<const N: usize> {
-    t: f64,
-    q: JointVector<N>,
-    qd: JointVector<N>,
-    tau: JointVector<N>,
-    p: Vector3<f64>,
-    p_ref: Vector3<f64>,
-    orientation_error: f64,
-    joint_error: f64,
-    saturated: [bool; N],
-}
-
 pub fn run(a: CircleArgs) -> Result<(), CliError> {
     match select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())? {
         Selected::Ur5e(i) => run_robot(&Ur5e, &i, &a),
         Selected::Panda(i) => run_robot(&Panda, &i, &a),
         Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, &a),
         Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, &a),
+    }
+}
+
+/// Plan, simulate, measure, report.
+fn run_robot<const N: usize, R>(
+    robot: &R,
+    info: &RobotInfo<N>,
+    a: &CircleArgs,
+) -> Result<(), CliError>
+where
+    R: Dynamics<N> + Clone,
+{
+    let task = Task::from_args(a, info)?;
+    let plan = plan(robot, &task, a.dt, &info.name)?;
+    let run = simulate(robot, info, a, &task.circle, &plan.path)?;
+    if let Some(e) = &run.failure {
+        return Err(report::failed_run(&a.out, &run.rows, e));
+    }
+    let metrics = Metrics::measure(robot, &task.circle, &plan.path, &run.rows);
+    let written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
+    print!(
+        "{}",
+        report::summary(a, info, &task, &plan, &run, &metrics, &written)
+    );
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------
+// Arguments.
+
+/// The checked drawing task.
+struct Task<const N: usize> {
+    /// The timed circle to draw.
+    circle: Circle,
+    /// The drawing plane, in words.
+    plane: &'static str,
+    /// IK seed for the first circle point.
+    seed: JointVector<N>,
+}
+
+impl<const N: usize> Task<N> {
+    /// Checks the numeric arguments and builds the circle.
+    fn from_args(a: &CircleArgs, info: &RobotInfo<N>) -> Result<Self, CliError> {
+        check_positive("period", a.period, false)?;
+        check_positive("radius", a.radius, false)?;
+        check_positive("dt", a.dt, false)?;
+        check_positive("omega", a.omega, false)?;
+        check_positive("zeta", a.zeta, false)?;
+        check_positive("payload", a.payload, true)?;
+        check_positive("settle", a.settle, true)?;
+        if !a.gravity_scale.is_finite() {
+            return Err("--gravity-scale must be finite".into());
+        }
+        if a.center.iter().chain(a.zyz.iter()).any(|v| !v.is_finite()) {
+            return Err("--center and --zyz must be finite".into());
+        }
+        let seed = match &a.seed {
+            Some(v) => joint_vector::<N>(v, "--seed")?,
+            None => info.seed,
+        };
+        let (plane, plane_desc) = plane_of(a.plane);
+        let d2r = PI / 180.0;
+        let rotation = so3::zyz_to_matrix(a.zyz[0] * d2r, a.zyz[1] * d2r, a.zyz[2] * d2r);
+        let circle = Circle::new(
+            Vector3::new(a.center[0], a.center[1], a.center[2]),
+            a.radius,
+            rotation,
+            plane,
+            a.period,
+        );
+        Ok(Self {
+            circle,
+            plane: plane_desc,
+            seed,
+        })
     }
 }
 
@@ -141,99 +206,124 @@ fn plane_of(p: PlaneArg) -> (Plane, &'static str) {
     }
 }
 
-fn axis_name(v: &Vector3<f64>) -> String {
-    for (name, axis) in [
-        ("x", Vector3::x()),
-        ("y", Vector3::y()),
-        ("z", Vector3::z()),
-    ] {
-        if (v - axis).norm() < 1e-12 {
-            return format!("+{name}");
-        }
-        if (v + axis).norm() < 1e-12 {
-            return format!("-{name}");
-        }
-    }
-    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+// ---------------------------------------------------------------------------
+// Plan: the joint path by IK.
+
+/// The joint path along the circle.
+struct Plan<const N: usize> {
+    path: JointPath<N>,
+    /// Wall-clock time of the IK.
+    time: Duration,
 }
 
-fn run_robot<const N: usize, R>(
+/// Solves IK at every `dt` sample of the circle.
+fn plan<const N: usize, R>(
+    robot: &R,
+    task: &Task<N>,
+    dt: f64,
+    name: &str,
+) -> Result<Plan<N>, CliError>
+where
+    R: Kinematics<N> + ?Sized,
+{
+    let started = Instant::now();
+    let opts = PathOptions {
+        dt,
+        ..PathOptions::default()
+    };
+    let path = solve_path(robot, &task.circle, &task.seed, &opts).map_err(|e| {
+        format!(
+            "IK along the circle failed for {name}: {e}\n\
+             hint: the path must stay reachable, inside the joint limits and away from \
+             singularities; try another --center/--radius/--zyz/--plane or --seed"
+        )
+    })?;
+    Ok(Plan {
+        path,
+        time: started.elapsed(),
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Simulate: the closed loop tracking the joint path.
+
+/// One simulated sample, as written to circle.csv.
+struct Row<const N: usize> {
+    t: f64,
+    q: JointVector<N>,
+    qd: JointVector<N>,
+    tau: JointVector<N>,
+    /// Tip position.
+    p: Vector3<f64>,
+    /// The circle point at `t` (the end point during the settling time).
+    p_ref: Vector3<f64>,
+    orientation_error: f64,
+    /// `|q_d − q|∞`.
+    joint_error: f64,
+    /// Per joint: the torque limit cut the command.
+    saturated: [bool; N],
+}
+
+impl<const N: usize> Row<N> {
+    /// The row for sample `s` of the lap along `circle`/`path`.
+    fn record<R>(robot: &R, circle: &Circle, path: &JointPath<N>, s: &Sample<N>) -> Self
+    where
+        R: Kinematics<N> + ?Sized,
+    {
+        let pose = robot.fk(&s.q);
+        let target = circle.sample(s.t.min(circle.period));
+        let (_, _, eo) = pose_error(&pose, &target.pose());
+        Self {
+            t: s.t,
+            q: s.q,
+            qd: s.qd,
+            tau: s.tau,
+            p: pose.translation,
+            p_ref: target.position,
+            orientation_error: eo,
+            joint_error: (path.at(s.t).q - s.q).amax(),
+            saturated: std::array::from_fn(|i| s.tau[i] != s.tau_command[i]),
+        }
+    }
+}
+
+/// The simulated lap (and settling time).
+struct Run<const N: usize> {
+    /// Every sample, up to a failure if there was one.
+    rows: Vec<Row<N>>,
+    /// Wall-clock time of the simulation.
+    time: Duration,
+    /// Whether torques were clamped to the effort limits.
+    torque_limited: bool,
+    /// Why the simulation stopped early.
+    failure: Option<SimError>,
+}
+
+/// The PID integral gain of `circle`, in units of `M_ii ω³`.
+const PID_KI: f64 = 0.25;
+
+/// Simulates the plant (with the payload) under the chosen controller (with
+/// the scaled gravity model) from rest at the first path point.
+fn simulate<const N: usize, R>(
     robot: &R,
     info: &RobotInfo<N>,
     a: &CircleArgs,
-) -> Result<(), CliError>
+    circle: &Circle,
+    path: &JointPath<N>,
+) -> Result<Run<N>, CliError>
 where
     R: Dynamics<N> + Clone,
 {
-    check_positive("period", a.period, false)?;
-    check_positive("radius", a.radius, false)?;
-    check_positive("dt", a.dt, false)?;
-    check_positive("omega", a.omega, false)?;
-    check_positive("zeta", a.zeta, false)?;
-    check_positive("payload", a.payload, true)?;
-    check_positive("settle", a.settle, true)?;
-    if !a.gravity_scale.is_finite() {
-        return Err("--gravity-scale must be finite".into());
-    }
-    if a.center.iter().chain(a.zyz.iter()).any(|v| !v.is_finite()) {
-        return Err("--center and --zyz must be finite".into());
-    }
-    let seed = match &a.seed {
-        Some(v) => joint_vector::<N>(v, "--seed")?,
-        None => info.seed,
-    };
-    let (plane, plane_desc) = plane_of(a.plane);
-    let d2r = PI / 180.0;
-    let rotation = so3::zyz_to_matrix(a.zyz[0] * d2r, a.zyz[1] * d2r, a.zyz[2] * d2r);
-    let circle = Circle::new(
-        Vector3::new(a.center[0], a.center[1], a.center[2]),
-        a.radius,
-        rotation,
-        plane,
-        a.period,
-    );
-
-    // --- IK along the path.
-    let started = Instant::now();
-    let opts = PathOptions {
-        dt: a.dt,
-        ..PathOptions::default()
-    };
-    let path = solve_path(robot, &circle, &seed, &opts).map_err(|e| {
-        format!(
-            "IK along the circle failed for {}: {e}\n\
-             hint: the path must stay reachable, inside the joint limits and away from \
-             singularities; try another --center/--radius/--zyz/--plane or --seed",
-            info.name
-        )
-    })?;
-    let ik_time = started.elapsed();
-    let (mut dev_max, mut dev_sq, mut geo_max, mut ori_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for (k, q) in path.q.iter().enumerate() {
-        let target = circle.sample(path.time(k));
-        let pose = robot.fk(q);
-        let (_, ep, eo) = pose_error(&pose, &target.pose());
-        dev_max = dev_max.max(ep);
-        dev_sq += ep * ep;
-        geo_max = geo_max.max(circle.distance(&pose.translation));
-        ori_max = ori_max.max(eo);
-    }
-    let dev_rms = (dev_sq / path.len() as f64).sqrt();
-    let warm = &path.iterations[1..];
-    let warm_max = warm.iter().copied().max().unwrap_or(0);
-    let warm_mean = warm.iter().sum::<usize>() as f64 / warm.len().max(1) as f64;
-
-    // --- Plant, model, controller.
     let plant = WithPayload::new(robot.clone(), a.payload);
     let model = ScaledGravity::new(robot.clone(), a.gravity_scale);
     let q0 = path.q[0];
     let tuning = Tuning {
         omega: a.omega,
         zeta: a.zeta,
-        ki: 0.25,
+        ki: PID_KI,
     };
     let gains = ControllerGains::at_pose(&model, &q0, &info.effort, tuning);
-    let mut controller = controller::build(a.controller, &model, &path, &gains);
+    let mut controller = controller::build(a.controller, &model, path, &gains);
     let limits = (!a.no_torque_limits).then_some(info.effort);
     let config = SimConfig {
         dt: a.dt,
@@ -248,355 +338,113 @@ where
     let mut progress = Progress::new("simulating", steps + 1);
     let started = Instant::now();
     let result = sim.run(State::at_rest(q0), duration, controller.as_mut(), |s| {
-        let pose = robot.fk(&s.q);
-        let target = circle.sample(s.t.min(a.period));
-        let (_, _, eo) = pose_error(&pose, &target.pose());
-        let r = path.at(s.t);
-        let saturated = std::array::from_fn(|i| s.tau[i] != s.tau_command[i]);
-        rows.push(Row {
-            t: s.t,
-            q: s.q,
-            qd: s.qd,
-            tau: s.tau,
-            p: pose.translation,
-            p_ref: target.position,
-            orientation_error: eo,
-            joint_error: (r.q - s.q).amax(),
-            saturated,
-        });
+        rows.push(Row::record(robot, circle, path, s));
         progress.update(rows.len());
     });
     progress.finish();
-    let sim_time = started.elapsed();
-    if let Err(e) = result {
-        // Keep what was simulated: it is what explains the failure.
-        std::fs::create_dir_all(&a.out)?;
-        let csv = a.out.join("circle.csv");
-        write_csv(&csv, &rows)?;
-        return Err(format!(
-            "closed-loop simulation failed: {e}\n(the {} samples before it are in {})",
-            rows.len(),
-            csv.display()
-        )
-        .into());
-    }
-
-    // --- Metrics.
-    let errs: Vec<f64> = rows.iter().map(|r| (r.p - r.p_ref).norm()).collect();
-    let track_max = errs.iter().copied().fold(0.0, f64::max);
-    let track_rms = (errs.iter().map(|e| e * e).sum::<f64>() / errs.len() as f64).sqrt();
-    let ori_track = rows.iter().map(|r| r.orientation_error).fold(0.0, f64::max);
-    let joint_track = rows.iter().map(|r| r.joint_error).fold(0.0, f64::max);
-    let peak: JointVector<N> = rows.iter().fold(JointVector::zeros(), |m, r| {
-        m.zip_map(&r.tau, |a, b| a.max(b.abs()))
-    });
-    let sat: [usize; N] = std::array::from_fn(|i| rows.iter().filter(|r| r.saturated[i]).count());
-
-    // --- Output.
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
-    let csv = a.out.join("circle.csv");
-    write_csv(&csv, &rows)?;
-    let mut written = vec![csv];
-    if !a.no_plots {
-        written.extend(plots(&a.out, &circle, &rows, a, &info.name, track_max)?);
-    }
-
-    let gains = match a.controller {
-        ControllerKind::Ct => format!(
-            "Kp = ω² = {:.0} 1/s², Kd = 2ζω = {:.0} 1/s",
-            a.omega * a.omega,
-            2.0 * a.zeta * a.omega
-        ),
-        ControllerKind::Pd => "Kp_i = M_ii(q0) ω², Kd_i = 2ζ M_ii(q0) ω".into(),
-        ControllerKind::Pid => {
-            "Kp_i = M_ii ω², Kd_i = 2ζ M_ii ω, Ki_i = 0.25 M_ii ω³, |Ki ∫e| ≤ ½ effort".into()
-        }
-    };
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "symdyn circle: {} — {}",
-        info.name,
-        a.controller.describe()
-    );
-    let _ = writeln!(
-        out,
-        "  gains: ω = {} rad/s, ζ = {}: {gains}",
-        a.omega, a.zeta
-    );
-    let _ = writeln!(
-        out,
-        "  circle: centre ({:.3}, {:.3}, {:.3}) m, radius {} m, ZYZ ({}°, {}°, {}°) held, plane {plane_desc} (u = {}, v = {})",
-        a.center[0],
-        a.center[1],
-        a.center[2],
-        a.radius,
-        a.zyz[0],
-        a.zyz[1],
-        a.zyz[2],
-        axis_name(&circle.u),
-        axis_name(&circle.v)
-    );
-    let _ = writeln!(
-        out,
-        "  timing: quintic s(t), one lap in {} s (+{} s settle), {} samples at {:.0} Hz; {} integrator",
-        a.period,
-        a.settle,
-        rows.len(),
-        1.0 / a.dt,
-        Integrator::from(a.integrator).as_str()
-    );
-    if a.payload > 0.0 || a.gravity_scale != 1.0 {
-        let _ = writeln!(
-            out,
-            "  model mismatch: plant carries {} kg at the tool origin; controller gravity × {}",
-            a.payload, a.gravity_scale
-        );
-    }
-    // Label, max and (optional) RMS, each value with its unit, in aligned columns.
-    let line = |out: &mut String, label: &str, max: f64, rms: Option<f64>, unit: &str| {
-        let cell = |v: f64| format!("{v:.3e} {unit}");
-        let rms = rms.map(cell).unwrap_or_default();
-        let text = format!("  {label:<48} {:>15} {:>15}", cell(max), rms);
-        let _ = writeln!(out, "{}", text.trim_end());
-    };
-    let _ = writeln!(out);
-    let _ = writeln!(
-        out,
-        "  {:<48} {:>15} {:>15}",
-        "IK path (Levenberg-Marquardt, warm-started)", "max", "RMS"
-    );
-    line(
-        &mut out,
-        "position deviation from the timed circle point",
-        dev_max,
-        Some(dev_rms),
-        "m",
-    );
-    line(
-        &mut out,
-        "distance from the circle curve",
-        geo_max,
-        None,
-        "m",
-    );
-    line(&mut out, "orientation error", ori_max, None, "rad");
-    line(
-        &mut out,
-        "largest joint step between samples",
-        path.max_joint_step(),
-        None,
-        "rad",
-    );
-    let _ = writeln!(
-        out,
-        "  {:<48} first sample {}, then max {warm_max}, mean {warm_mean:.2}",
-        "IK iterations per sample", path.iterations[0]
-    );
-    let _ = writeln!(out);
-    let _ = writeln!(out, "  {:<48} {:>15} {:>15}", "closed loop", "max", "RMS");
-    line(
-        &mut out,
-        "tip tracking error |p − p_ref|",
-        track_max,
-        Some(track_rms),
-        "m",
-    );
-    line(
-        &mut out,
-        "orientation tracking error",
-        ori_track,
-        None,
-        "rad",
-    );
-    line(
-        &mut out,
-        "joint tracking error |q − q_d|∞",
-        joint_track,
-        None,
-        "rad",
-    );
-    let _ = writeln!(out);
-    let mut head = format!("  {:<22}", "joint");
-    let mut pk = format!("  {:<22}", "peak |τ| / N·m");
-    let mut lim = format!("  {:<22}", "effort limit / N·m");
-    let mut st = format!("  {:<22}", "saturated samples");
-    for i in 0..N {
-        let _ = write!(head, " {:>9}", format!("j{}", i + 1));
-        let _ = write!(pk, " {:>9.3}", peak[i]);
-        let _ = write!(
-            lim,
-            " {:>9}",
-            if info.effort[i].is_finite() {
-                format!("{:.0}", info.effort[i])
-            } else {
-                "-".into()
-            }
-        );
-        let _ = write!(
-            st,
-            " {:>9}",
-            if limits.is_some() {
-                sat[i].to_string()
-            } else {
-                "off".into()
-            }
-        );
-    }
-    let _ = writeln!(out, "{head}\n{pk}\n{lim}\n{st}");
-    let _ = writeln!(out);
-    let _ = writeln!(
-        out,
-        "  time: IK {:.0} ms, simulation {:.0} ms",
-        ik_time.as_secs_f64() * 1e3,
-        sim_time.as_secs_f64() * 1e3
-    );
-    for w in &written {
-        let _ = writeln!(out, "  wrote {}", w.display());
-    }
-    print!("{out}");
-    Ok(())
+    Ok(Run {
+        rows,
+        time: started.elapsed(),
+        torque_limited: limits.is_some(),
+        failure: result.err(),
+    })
 }
 
-fn write_csv<const N: usize>(path: &Path, rows: &[Row<N>]) -> Result<(), CliError> {
-    let mut s = String::with_capacity(rows.len() * (N * 3 + 7) * 22 + 256);
-    s.push('t');
-    for prefix in ["q", "qd", "tau"] {
-        for i in 1..=N {
-            let _ = write!(s, ",{prefix}{i}");
-        }
-    }
-    s.push_str(",x,y,z,x_ref,y_ref,z_ref\n");
-    for r in rows {
-        // `{}` prints the shortest text that reads back as the same f64.
-        let _ = write!(s, "{}", r.t);
-        for v in r.q.iter().chain(r.qd.iter()).chain(r.tau.iter()) {
-            let _ = write!(s, ",{v}");
-        }
-        for v in r.p.iter().chain(r.p_ref.iter()) {
-            let _ = write!(s, ",{v}");
-        }
-        s.push('\n');
-    }
-    std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()).into())
+// ---------------------------------------------------------------------------
+// Measure: how well the path and the closed loop follow the circle.
+
+/// Accuracy of the IK path against the circle.
+struct PathQuality {
+    /// Position deviation from the timed circle point: max and RMS, m.
+    deviation_max: f64,
+    deviation_rms: f64,
+    /// Largest distance from the circle curve, m.
+    curve_distance_max: f64,
+    /// Largest orientation error, rad.
+    orientation_max: f64,
+    /// Largest joint step between samples, rad.
+    joint_step_max: f64,
+    /// IK iterations at the first sample (cold start).
+    first_iterations: usize,
+    /// IK iterations at the warm-started samples: max and mean.
+    warm_iterations_max: usize,
+    warm_iterations_mean: f64,
 }
 
-/// Chooses a unit for a length scale: (factor, name).
-fn length_unit(max: f64) -> (f64, &'static str) {
-    if max >= 1e-3 {
-        (1e3, "mm")
-    } else if max >= 1e-6 {
-        (1e6, "µm")
-    } else {
-        (1e9, "nm")
+impl PathQuality {
+    fn measure<const N: usize, R>(robot: &R, circle: &Circle, path: &JointPath<N>) -> Self
+    where
+        R: Kinematics<N> + ?Sized,
+    {
+        let (mut dev_max, mut dev_sq, mut geo_max, mut ori_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for (k, q) in path.q.iter().enumerate() {
+            let target = circle.sample(path.time(k));
+            let pose = robot.fk(q);
+            let (_, ep, eo) = pose_error(&pose, &target.pose());
+            dev_max = dev_max.max(ep);
+            dev_sq += ep * ep;
+            geo_max = geo_max.max(circle.distance(&pose.translation));
+            ori_max = ori_max.max(eo);
+        }
+        let warm = &path.iterations[1..];
+        Self {
+            deviation_max: dev_max,
+            deviation_rms: (dev_sq / path.len() as f64).sqrt(),
+            curve_distance_max: geo_max,
+            orientation_max: ori_max,
+            joint_step_max: path.max_joint_step(),
+            first_iterations: path.iterations[0],
+            warm_iterations_max: warm.iter().copied().max().unwrap_or(0),
+            warm_iterations_mean: warm.iter().sum::<usize>() as f64 / warm.len().max(1) as f64,
+        }
     }
 }
 
-fn plots<const N: usize>(
-    dir: &Path,
-    circle: &Circle,
-    rows: &[Row<N>],
-    a: &CircleArgs,
-    name: &str,
-    track_max: f64,
-) -> Result<Vec<PathBuf>, CliError> {
-    let mut written = Vec::new();
-    let ctl = match a.controller {
-        ControllerKind::Pd => "PD + ĝ",
-        ControllerKind::Pid => "PID",
-        ControllerKind::Ct => "computed torque",
-    };
+/// Closed-loop tracking over the simulated samples.
+struct Tracking<const N: usize> {
+    /// Tip position error `|p − p_ref|`: max and RMS, m.
+    max: f64,
+    rms: f64,
+    /// Largest orientation error, rad.
+    orientation_max: f64,
+    /// Largest joint error `|q − q_d|∞`, rad.
+    joint_max: f64,
+    /// Peak `|τ|` per joint, N·m.
+    peak_torque: JointVector<N>,
+    /// Samples with the torque limit active, per joint.
+    saturated: [usize; N],
+}
 
-    // 1. The tip path against the ideal circle, in the drawing plane (mm).
-    // The deviation is far too small to see at true scale, so it is also
-    // drawn magnified about the ideal point.
-    let ideal: Vec<(f64, f64)> = (0..=720)
-        .map(|k| {
-            let (u, v) = circle.plane_coordinates(&circle.point(2.0 * PI * k as f64 / 720.0));
-            (u * 1e3, v * 1e3)
-        })
-        .collect();
-    let actual: Vec<(f64, f64)> = rows
-        .iter()
-        .map(|r| {
-            let (u, v) = circle.plane_coordinates(&r.p);
-            (u * 1e3, v * 1e3)
-        })
-        .collect();
-    let gain = if track_max > 0.0 {
-        // Show the largest deviation as up to 15 % of the radius, rounded down
-        // to 1, 2 or 5 times a power of ten.
-        let g = 0.15 * circle.radius / track_max;
-        let decade = 10f64.powf(g.log10().floor());
-        let step = [5.0, 2.0, 1.0]
-            .into_iter()
-            .find(|m| m * decade <= g)
-            .unwrap_or(1.0);
-        (step * decade).max(1.0)
-    } else {
-        1.0
-    };
-    let magnified: Vec<(f64, f64)> = rows
-        .iter()
-        .map(|r| {
-            let p = r.p_ref + (r.p - r.p_ref) * gain;
-            let (u, v) = circle.plane_coordinates(&p);
-            (u * 1e3, v * 1e3)
-        })
-        .collect();
-    let mut plot = LinePlot::new(
-        format!(
-            "{name}: tip path vs ideal circle ({ctl}, max error {:.2e} m)",
-            track_max
-        ),
-        format!("u = {} from the centre [mm]", axis_name(&circle.u)),
-        format!("v = {} from the centre [mm]", axis_name(&circle.v)),
-    );
-    plot.equal_aspect = true;
-    plot.size = (820, 820);
-    plot.series
-        .push(Series::new("ideal circle", ideal, RGBColor(0, 0, 0)).width(5));
-    plot.series
-        .push(Series::new("tip path (true scale)", actual, PALETTE[0]).width(2));
-    if gain > 1.0 {
-        plot.series.push(
-            Series::new(format!("tip deviation × {gain}"), magnified, PALETTE[3])
-                .dashed()
-                .width(2),
-        );
+impl<const N: usize> Tracking<N> {
+    fn measure(rows: &[Row<N>]) -> Self {
+        let errs: Vec<f64> = rows.iter().map(|r| (r.p - r.p_ref).norm()).collect();
+        Self {
+            max: errs.iter().copied().fold(0.0, f64::max),
+            rms: (errs.iter().map(|e| e * e).sum::<f64>() / errs.len() as f64).sqrt(),
+            orientation_max: rows.iter().map(|r| r.orientation_error).fold(0.0, f64::max),
+            joint_max: rows.iter().map(|r| r.joint_error).fold(0.0, f64::max),
+            peak_torque: rows.iter().fold(JointVector::zeros(), |m, r| {
+                m.zip_map(&r.tau, |a, b| a.max(b.abs()))
+            }),
+            saturated: std::array::from_fn(|i| rows.iter().filter(|r| r.saturated[i]).count()),
+        }
     }
-    written.extend(plot.write(&dir.join("path"))?);
+}
 
-    // 2. Tracking error over time.
-    let emax = rows
-        .iter()
-        .map(|r| (r.p - r.p_ref).norm())
-        .fold(0.0, f64::max);
-    let (f, unit) = length_unit(emax);
-    let mut plot = LinePlot::new(
-        format!("{name}: tip tracking error ({ctl}, {} s lap)", a.period),
-        "t [s]",
-        format!("|p − p_ref| [{unit}]"),
-    );
-    plot.series.push(Series::new(
-        "tip position error",
-        rows.iter()
-            .map(|r| (r.t, (r.p - r.p_ref).norm() * f))
-            .collect(),
-        PALETTE[0],
-    ));
-    written.extend(plot.write(&dir.join("tracking_error"))?);
+/// The measurements the report shows.
+struct Metrics<const N: usize> {
+    path: PathQuality,
+    tracking: Tracking<N>,
+}
 
-    // 3. Joint torques over time.
-    let mut plot = LinePlot::new(format!("{name}: joint torques ({ctl})"), "t [s]", "τ [N·m]");
-    for i in 0..N {
-        plot.series.push(Series::new(
-            format!("τ{}", i + 1),
-            rows.iter().map(|r| (r.t, r.tau[i])).collect(),
-            PALETTE[i % PALETTE.len()],
-        ));
+impl<const N: usize> Metrics<N> {
+    fn measure<R>(robot: &R, circle: &Circle, path: &JointPath<N>, rows: &[Row<N>]) -> Self
+    where
+        R: Kinematics<N> + ?Sized,
+    {
+        Self {
+            path: PathQuality::measure(robot, circle, path),
+            tracking: Tracking::measure(rows),
+        }
     }
-    written.extend(plot.write(&dir.join("torques"))?);
-    Ok(written)
 }
