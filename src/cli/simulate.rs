@@ -6,8 +6,11 @@
 //! `K e = g − ĝ`; PID's integral removes that error; computed torque is
 //! shown for comparison. Prints a table of steady-state errors against the
 //! predictions and writes a plot of the error over time.
+//!
+//! [`run_robot`]: check the arguments ([`Setup`]), run each of the
+//! [`EXPERIMENTS`] ([`Trace`]), measure it against its prediction
+//! ([`Outcome`]), and report ([`report`]).
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
@@ -21,9 +24,10 @@ use symdyn::runtime::{Dynamics, JointVector};
 use super::CliError;
 use super::args::{IntegratorArg, check_positive};
 use super::controller::{self, ControllerGains, ControllerKind, Tuning};
-use super::plot::{LinePlot, PALETTE, Series};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
+
+mod report;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -80,45 +84,21 @@ pub struct SimulateArgs {
     no_plots: bool,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Mismatch {
-    None,
-    Scale,
-    Payload,
-}
-
-const EXPERIMENTS: [(ControllerKind, Mismatch); 7] = [
-    (ControllerKind::Pd, Mismatch::None),
-    (ControllerKind::Pd, Mismatch::Scale),
-    (ControllerKind::Pd, Mismatch::Payload),
-    (ControllerKind::Pid, Mismatch::Scale),
-    (ControllerKind::Pid, Mismatch::Payload),
-    (ControllerKind::Ct, Mismatch::None),
-    (ControllerKind::Ct, Mismatch::Payload),
-];
-
-struct Outcome<const N: usize> {
-    label: String,
-    e_final: JointVector<N>,
-    predicted: JointVector<N>,
-    qd_final: f64,
-    settle: f64,
-    /// (t, |e|∞) every sample.
-    history: Vec<(f64, f64)>,
-    saturated: usize,
-}
+/// The UR5e's default pose to hold: shoulder raised, elbow bent.
+const UR5E_HOLD: [f64; 6] = [0.0, -1.0, 1.2, -0.5, 1.2, 0.0];
+/// The Panda's default pose to hold: shoulder raised, elbow bent.
+const PANDA_HOLD: [f64; 7] = [0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8];
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     match select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())? {
-        Selected::Ur5e(i) => run_robot(&Ur5e, &i, Some([0.0, -1.0, 1.2, -0.5, 1.2, 0.0]), &a),
-        Selected::Panda(i) => {
-            run_robot(&Panda, &i, Some([0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8]), &a)
-        }
+        Selected::Ur5e(i) => run_robot(&Ur5e, &i, Some(UR5E_HOLD), &a),
+        Selected::Panda(i) => run_robot(&Panda, &i, Some(PANDA_HOLD), &a),
         Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, None, &a),
         Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, None, &a),
     }
 }
 
+/// Set up, run and measure the experiments, report.
 fn run_robot<const N: usize, R>(
     robot: &R,
     info: &RobotInfo<N>,
@@ -128,234 +108,295 @@ fn run_robot<const N: usize, R>(
 where
     R: Dynamics<N> + Clone,
 {
-    check_positive("duration", a.duration, false)?;
-    check_positive("omega", a.omega, false)?;
-    check_positive("zeta", a.zeta, false)?;
-    check_positive("ki", a.ki, false)?;
-    check_positive("payload", a.payload, true)?;
-    check_positive("dt", a.dt, false)?;
-    if !(a.gravity_scale.is_finite() && a.offset.is_finite()) {
-        return Err("--gravity-scale and --offset must be finite".into());
-    }
-    let hold = match (&a.hold, default_hold) {
-        (Some(v), _) => joint_vector::<N>(v, "--hold")?,
-        (None, Some(h)) => JointVector::from(h),
-        (None, None) => info.seed,
-    };
-    let start =
-        hold + JointVector::<N>::from_fn(|i, _| if i % 2 == 0 { a.offset } else { -a.offset });
-    let target = JointTarget::hold(hold);
-    let tuning = Tuning {
-        omega: a.omega,
-        zeta: a.zeta,
-        ki: a.ki,
-    };
-    // The model's mass matrix is the robot's: only gravity is scaled.
-    let gains = ControllerGains::at_pose(robot, &hold, &info.effort, tuning);
-    let limits = (!a.no_torque_limits).then_some(info.effort);
-    let config = SimConfig {
-        dt: a.dt,
-        integrator: a.integrator.into(),
-        torque_limit: limits,
-        ..SimConfig::default()
-    };
+    let setup = Setup::from_args(robot, info, default_hold, a)?;
+    let outcomes = run_experiments(robot, &setup, a)?;
+    let written = report::write_files(a, &info.name, &outcomes)?;
+    print!("{}", report::summary(a, info, &setup, &outcomes, &written));
+    Ok(())
+}
 
-    let mut outcomes: Vec<Outcome<N>> = Vec::new();
-    let steps_each = (a.duration / a.dt).round() as usize + 1;
-    let mut progress = Progress::new("simulating", steps_each * EXPERIMENTS.len());
-    for (n, &(law, mismatch)) in EXPERIMENTS.iter().enumerate() {
-        let plant = WithPayload::new(
-            robot.clone(),
-            if mismatch == Mismatch::Payload {
-                a.payload
-            } else {
-                0.0
-            },
-        );
-        let model = ScaledGravity::new(
-            robot.clone(),
-            if mismatch == Mismatch::Scale {
-                a.gravity_scale
-            } else {
-                1.0
-            },
-        );
-        let g_true = plant.gravity(&hold);
-        let g_model = model.gravity(&hold);
-        let mut controller = controller::build(law, &model, target, &gains);
-        let predicted = match law {
-            ControllerKind::Pd => predicted_steady_state_error(&gains.pd.kp, &g_true, &g_model),
-            ControllerKind::Pid => JointVector::zeros(),
-            // At rest M̂ Kp e + ĝ = g, so e = Kp⁻¹ M̂⁻¹ (g − ĝ).
-            ControllerKind::Ct => model
-                .mass_matrix(&hold)
-                .cholesky()
-                .map(|c| c.solve(&(g_true - g_model)).component_div(&gains.ct.kp))
-                .unwrap_or_else(|| JointVector::repeat(f64::NAN)),
+// ---------------------------------------------------------------------------
+// Arguments.
+
+/// The checked arguments shared by every experiment.
+struct Setup<const N: usize> {
+    /// The pose to hold, `q_d`.
+    hold: JointVector<N>,
+    /// The initial pose: `hold` offset by ±`--offset`, alternating per joint.
+    start: JointVector<N>,
+    /// Gains of every law, tuned at `hold`.
+    gains: ControllerGains<N>,
+    config: SimConfig<N>,
+    /// Samples per experiment.
+    samples: usize,
+}
+
+impl<const N: usize> Setup<N> {
+    fn from_args<R: Dynamics<N>>(
+        robot: &R,
+        info: &RobotInfo<N>,
+        default_hold: Option<[f64; N]>,
+        a: &SimulateArgs,
+    ) -> Result<Self, CliError> {
+        check_positive("duration", a.duration, false)?;
+        check_positive("omega", a.omega, false)?;
+        check_positive("zeta", a.zeta, false)?;
+        check_positive("ki", a.ki, false)?;
+        check_positive("payload", a.payload, true)?;
+        check_positive("dt", a.dt, false)?;
+        if !(a.gravity_scale.is_finite() && a.offset.is_finite()) {
+            return Err("--gravity-scale and --offset must be finite".into());
+        }
+        let hold = match (&a.hold, default_hold) {
+            (Some(v), _) => joint_vector::<N>(v, "--hold")?,
+            (None, Some(h)) => JointVector::from(h),
+            (None, None) => info.seed,
         };
-        let law_name = match law {
+        let start =
+            hold + JointVector::<N>::from_fn(|i, _| if i % 2 == 0 { a.offset } else { -a.offset });
+        let tuning = Tuning {
+            omega: a.omega,
+            zeta: a.zeta,
+            ki: a.ki,
+        };
+        Ok(Self {
+            hold,
+            start,
+            // The models' mass matrix is the robot's: only gravity is scaled.
+            gains: ControllerGains::at_pose(robot, &hold, &info.effort, tuning),
+            config: SimConfig {
+                dt: a.dt,
+                integrator: a.integrator.into(),
+                torque_limit: (!a.no_torque_limits).then_some(info.effort),
+                ..SimConfig::default()
+            },
+            samples: (a.duration / a.dt).round() as usize + 1,
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The experiments.
+
+/// What the controller's model gets wrong.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Mismatch {
+    /// Nothing.
+    None,
+    /// Gravity scaled by `--gravity-scale`.
+    Scale,
+    /// The plant carries `--payload` at the tool origin.
+    Payload,
+}
+
+/// One controller against one model mismatch.
+#[derive(Debug, Clone, Copy)]
+struct Experiment {
+    law: ControllerKind,
+    mismatch: Mismatch,
+}
+
+const fn experiment(law: ControllerKind, mismatch: Mismatch) -> Experiment {
+    Experiment { law, mismatch }
+}
+
+const EXPERIMENTS: [Experiment; 7] = [
+    experiment(ControllerKind::Pd, Mismatch::None),
+    experiment(ControllerKind::Pd, Mismatch::Scale),
+    experiment(ControllerKind::Pd, Mismatch::Payload),
+    experiment(ControllerKind::Pid, Mismatch::Scale),
+    experiment(ControllerKind::Pid, Mismatch::Payload),
+    experiment(ControllerKind::Ct, Mismatch::None),
+    experiment(ControllerKind::Ct, Mismatch::Payload),
+];
+
+impl Experiment {
+    /// E.g. "PD + ĝ, 0.5 kg payload".
+    fn label(self, a: &SimulateArgs) -> String {
+        let law = match self.law {
             ControllerKind::Pd => "PD + ĝ",
             ControllerKind::Pid => "PID + ĝ",
             ControllerKind::Ct => "computed torque",
         };
-        let mismatch_name = match mismatch {
+        let mismatch = match self.mismatch {
             Mismatch::None => "exact model".to_string(),
             Mismatch::Scale => format!("ĝ = {} g", a.gravity_scale),
             Mismatch::Payload => format!("{} kg payload", a.payload),
         };
-        let sim = Simulator::new(&plant, config)?;
-        let mut history = Vec::with_capacity(steps_each);
-        let mut saturated = 0usize;
-        let end = sim
-            .run(
-                State::at_rest(start),
-                a.duration,
-                controller.as_mut(),
-                |s| {
-                    history.push((s.t, (hold - s.q).amax()));
-                    if s.tau != s.tau_command {
-                        saturated += 1;
-                    }
-                    progress.update(n * steps_each + history.len());
-                },
-            )
-            .map_err(|e| format!("{law_name}, {mismatch_name}: {e}"))?;
-        let e_final = hold - end.q;
+        format!("{law}, {mismatch}")
+    }
+}
+
+/// The simulated plant and the controller's model of it.
+struct Rig<R> {
+    plant: WithPayload<R>,
+    model: ScaledGravity<R>,
+}
+
+impl<R: Clone> Rig<R> {
+    fn new(robot: &R, mismatch: Mismatch, a: &SimulateArgs) -> Self {
+        let payload = if mismatch == Mismatch::Payload {
+            a.payload
+        } else {
+            0.0
+        };
+        let scale = if mismatch == Mismatch::Scale {
+            a.gravity_scale
+        } else {
+            1.0
+        };
+        Self {
+            plant: WithPayload::new(robot.clone(), payload),
+            model: ScaledGravity::new(robot.clone(), scale),
+        }
+    }
+}
+
+/// Runs every experiment, with one progress bar over all of them.
+fn run_experiments<const N: usize, R>(
+    robot: &R,
+    setup: &Setup<N>,
+    a: &SimulateArgs,
+) -> Result<Vec<Outcome<N>>, CliError>
+where
+    R: Dynamics<N> + Clone,
+{
+    let mut progress = Progress::new("simulating", setup.samples * EXPERIMENTS.len());
+    let mut outcomes = Vec::with_capacity(EXPERIMENTS.len());
+    for (n, experiment) in EXPERIMENTS.iter().enumerate() {
+        let rig = Rig::new(robot, experiment.mismatch, a);
+        let label = experiment.label(a);
+        let predicted = predicted_error(experiment.law, &rig, setup);
+        let trace = simulate(&rig, experiment.law, setup, &label, a.duration, |done| {
+            progress.update(n * setup.samples + done)
+        })?;
+        outcomes.push(Outcome::measure(label, predicted, trace, setup, a.offset));
+    }
+    progress.finish();
+    Ok(outcomes)
+}
+
+/// The steady-state error `q_d − q` that `law` is predicted to settle at.
+fn predicted_error<const N: usize, R>(
+    law: ControllerKind,
+    rig: &Rig<R>,
+    setup: &Setup<N>,
+) -> JointVector<N>
+where
+    R: Dynamics<N>,
+{
+    let g_true = rig.plant.gravity(&setup.hold);
+    let g_model = rig.model.gravity(&setup.hold);
+    match law {
+        ControllerKind::Pd => predicted_steady_state_error(&setup.gains.pd.kp, &g_true, &g_model),
+        ControllerKind::Pid => JointVector::zeros(),
+        // At rest M̂ Kp e + ĝ = g, so e = Kp⁻¹ M̂⁻¹ (g − ĝ).
+        ControllerKind::Ct => rig
+            .model
+            .mass_matrix(&setup.hold)
+            .cholesky()
+            .map(|c| {
+                c.solve(&(g_true - g_model))
+                    .component_div(&setup.gains.ct.kp)
+            })
+            .unwrap_or_else(|| JointVector::repeat(f64::NAN)),
+    }
+}
+
+/// One simulated experiment.
+struct Trace<const N: usize> {
+    /// The state at the end.
+    end: State<N>,
+    /// `(t, |q_d − q|∞)` every sample.
+    history: Vec<(f64, f64)>,
+    /// Samples with a torque limit active.
+    saturated: usize,
+}
+
+/// Simulates `law` holding the pose on `rig` for `duration`; `progress` is
+/// told the number of samples done.
+fn simulate<const N: usize, R>(
+    rig: &Rig<R>,
+    law: ControllerKind,
+    setup: &Setup<N>,
+    label: &str,
+    duration: f64,
+    mut progress: impl FnMut(usize),
+) -> Result<Trace<N>, CliError>
+where
+    R: Dynamics<N>,
+{
+    let hold = setup.hold;
+    let mut controller = controller::build(law, &rig.model, JointTarget::hold(hold), &setup.gains);
+    let sim = Simulator::new(&rig.plant, setup.config)?;
+    let mut history = Vec::with_capacity(setup.samples);
+    let mut saturated = 0usize;
+    let end = sim
+        .run(
+            State::at_rest(setup.start),
+            duration,
+            controller.as_mut(),
+            |s| {
+                history.push((s.t, (hold - s.q).amax()));
+                if s.tau != s.tau_command {
+                    saturated += 1;
+                }
+                progress(history.len());
+            },
+        )
+        .map_err(|e| format!("{label}: {e}"))?;
+    Ok(Trace {
+        end,
+        history,
+        saturated,
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Measure.
+
+/// An experiment's result against its prediction.
+struct Outcome<const N: usize> {
+    label: String,
+    /// Final error `q_d − q`.
+    e_final: JointVector<N>,
+    predicted: JointVector<N>,
+    /// Final `|q̇|∞`.
+    qd_final: f64,
+    /// Settling time, s.
+    settle: f64,
+    /// (t, |e|∞) every sample.
+    history: Vec<(f64, f64)>,
+    saturated: usize,
+}
+
+impl<const N: usize> Outcome<N> {
+    fn measure(
+        label: String,
+        predicted: JointVector<N>,
+        trace: Trace<N>,
+        setup: &Setup<N>,
+        offset: f64,
+    ) -> Self {
+        let e_final = setup.hold - trace.end.q;
         let ef = e_final.amax();
         // Settling time: the last time |e|∞ was more than 1 % of the initial
         // offset away from its final value.
-        let band = 0.01 * a.offset.abs().max(1e-12);
-        let settle = history
+        let band = 0.01 * offset.abs().max(1e-12);
+        let settle = trace
+            .history
             .iter()
             .rev()
             .find(|(_, e)| (e - ef).abs() > band)
             .map_or(0.0, |(t, _)| *t);
-        outcomes.push(Outcome {
-            label: format!("{law_name}, {mismatch_name}"),
+        Self {
+            label,
             e_final,
             predicted,
-            qd_final: end.qd.amax(),
+            qd_final: trace.end.qd.amax(),
             settle,
-            history,
-            saturated,
-        });
-    }
-    progress.finish();
-
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
-    let csv = a.out.join("simulate.csv");
-    let mut s = String::from("t");
-    for i in 0..outcomes.len() {
-        let _ = write!(s, ",e{}", i + 1);
-    }
-    s.push('\n');
-    for k in 0..outcomes[0].history.len() {
-        let _ = write!(s, "{}", outcomes[0].history[k].0);
-        for o in &outcomes {
-            let _ = write!(s, ",{}", o.history.get(k).map_or(f64::NAN, |h| h.1));
+            history: trace.history,
+            saturated: trace.saturated,
         }
-        s.push('\n');
     }
-    std::fs::write(&csv, s).map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
-    let mut written = vec![csv];
-    if !a.no_plots {
-        let mut plot = LinePlot::new(
-            format!(
-                "{}: holding a pose from a {} rad offset",
-                info.name, a.offset
-            ),
-            "t [s]",
-            "|q_d − q|∞ [rad]",
-        );
-        plot.log_y = true;
-        for (i, o) in outcomes.iter().enumerate() {
-            // 10 ms resolution is plenty for the plot, and keeps the SVG small.
-            let stride = ((0.01 / a.dt).round() as usize).max(1);
-            let pts = o
-                .history
-                .iter()
-                .step_by(stride)
-                .map(|&(t, e)| (t, e.max(1e-16)))
-                .collect();
-            plot.series.push(Series::new(
-                o.label.clone(),
-                pts,
-                PALETTE[i % PALETTE.len()],
-            ));
-        }
-        written.extend(plot.write(&a.out.join("errors"))?);
-    }
-
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "symdyn simulate: {} holds q_d = {:.3?} rad from an offset of ±{} rad, {} s per run",
-        info.name,
-        hold.as_slice(),
-        a.offset,
-        a.duration
-    );
-    let _ = writeln!(
-        out,
-        "  gains: ω = {} rad/s, ζ = {}; PD/PID Kp_i = M_ii(q_d) ω² (Kp = {:.4?} N·m/rad), \
-         PID Ki_i = {} M_ii ω³ with |Ki ∫e| ≤ ½ effort; CT Kp = ω², Kd = 2ζω",
-        a.omega,
-        a.zeta,
-        gains.pd.kp.as_slice(),
-        a.ki
-    );
-    let _ = writeln!(
-        out,
-        "  {} integrator at {:.0} Hz, torque limits {}",
-        symdyn::runtime::simulate::Integrator::from(a.integrator).as_str(),
-        1.0 / a.dt,
-        if limits.is_some() {
-            "on (URDF effort)"
-        } else {
-            "off"
-        }
-    );
-    let _ = writeln!(out);
-    let _ = writeln!(
-        out,
-        "  {:<34} {:>12} {:>14} {:>10} {:>10} {:>10} {:>10}",
-        "experiment", "|e_ss|∞/rad", "predicted/rad", "deviation", "settle/s", "|q̇|∞", "saturated"
-    );
-    for o in &outcomes {
-        let ef = o.e_final.amax();
-        let pf = o.predicted.amax();
-        let (pred, dev) = if pf > 0.0 {
-            (
-                format!("{pf:.4e}"),
-                format!("{:.2} %", 100.0 * (o.e_final - o.predicted).amax() / pf),
-            )
-        } else {
-            ("0".to_string(), "-".to_string())
-        };
-        let _ = writeln!(
-            out,
-            "  {:<34} {:>12.4e} {:>14} {:>10} {:>10.2} {:>10.1e} {:>10}",
-            o.label, ef, pred, dev, o.settle, o.qd_final, o.saturated
-        );
-    }
-    let _ = writeln!(out);
-    let _ = writeln!(
-        out,
-        "  predicted: PD K⁻¹(g − ĝ)(q_d), first order in e; PID 0; CT Kp⁻¹ M̂⁻¹(g − ĝ)(q_d).\n  \
-         deviation: |e_ss − predicted|∞ / |predicted|∞ (O(e): the prediction is linearised at q_d)."
-    );
-    let _ = writeln!(out, "  per-joint steady-state errors (rad):");
-    for o in &outcomes {
-        let mut line = format!("    {:<32}", o.label);
-        for v in o.e_final.iter() {
-            let _ = write!(line, " {v:>10.2e}");
-        }
-        let _ = writeln!(out, "{line}");
-    }
-    for w in &written {
-        let _ = writeln!(out, "  wrote {}", w.display());
-    }
-    print!("{out}");
-    Ok(())
 }
