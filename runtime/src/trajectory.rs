@@ -3,8 +3,9 @@
 //!
 //! - [`Circle`]: a circle in a plane, traversed once with [`quintic`] timing
 //!   (starts and ends at rest, zero acceleration at both ends), holding a
-//!   fixed tool orientation. [`Circle::lecture`] is the lecture's: radius
-//!   0.1 m, centre (0.4, 0, 0.4), ZYZ (0°, 90°, 0°).
+//!   fixed tool orientation. [`Circle::default_task`] is the lecture's (and
+//!   `symdyn circle`'s default): radius 0.1 m, centre (0.4, 0, 0.4), ZYZ
+//!   (0°, 90°, 0°).
 //! - [`solve_path`] solves IK ([`ik::LevenbergMarquardt`])
 //!   at every sample of a [`CartesianPath`], each solve
 //!   warm-started from the previous sample (via a second-order predictor), so
@@ -16,7 +17,7 @@
 //!
 //! ```
 //! use symdyn_runtime::trajectory::{quintic, Circle, CartesianPath};
-//! let c = Circle::lecture(4.0);
+//! let c = Circle::default_task(4.0);
 //! let (s, sd, sdd) = quintic(0.0);
 //! assert_eq!((s, sd, sdd), (0.0, 0.0, 0.0));
 //! let p = c.sample(0.0);
@@ -181,11 +182,11 @@ pub struct Circle {
     pub period: f64,
 }
 
-/// The lecture's tool orientation, ZYZ Euler (0°, 90°, 0°) = `R_y(90°)`:
-/// tool z along base +x. Equal to
+/// The tool orientation with tool z along base +x (and tool x along base −z):
+/// ZYZ Euler (0°, 90°, 0°) = `R_y(90°)`, the lecture's. Equal to
 /// [`so3::zyz_to_matrix`](crate::so3::zyz_to_matrix)`(0, π/2, 0)` with the
 /// `cos(π/2) = 6e-17` entries exactly zero.
-pub fn lecture_rotation() -> Matrix3<f64> {
+pub fn tool_z_along_base_x() -> Matrix3<f64> {
     Matrix3::new(0.0, 0.0, 1.0, 0.0, 1.0, 0.0, -1.0, 0.0, 0.0)
 }
 
@@ -209,13 +210,15 @@ impl Circle {
         }
     }
 
-    /// The lecture's circle: radius 0.1 m, centre (0.4, 0, 0.4), ZYZ
-    /// (0°, 90°, 0°), in the plane normal to the tool axis.
-    pub fn lecture(period: f64) -> Self {
+    /// The default drawing task, the lecture's circle and `symdyn circle`'s
+    /// defaults: radius 0.1 m, centre (0.4, 0, 0.4), tool z along base +x
+    /// ([`tool_z_along_base_x`], ZYZ (0°, 90°, 0°)), in the plane normal to
+    /// the tool axis (base y-z).
+    pub fn default_task(period: f64) -> Self {
         Self::new(
             Vector3::new(0.4, 0.0, 0.4),
             0.1,
-            lecture_rotation(),
+            tool_z_along_base_x(),
             Plane::NormalToTool,
             period,
         )

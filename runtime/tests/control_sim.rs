@@ -23,8 +23,8 @@ use symdyn_runtime::control::{
 };
 use symdyn_runtime::simulate::{Integrator, Quantity, SimConfig, SimError, Simulator, State};
 use symdyn_runtime::trajectory::{
-    CartesianPath, Circle, PathOptions, Plane, jacobian_dot, lecture_rotation, min_norm_rates,
-    pose_error, solve_path,
+    CartesianPath, Circle, PathOptions, Plane, jacobian_dot, min_norm_rates, pose_error,
+    solve_path, tool_z_along_base_x,
 };
 use symdyn_runtime::{Dynamics, JointVector, Kinematics};
 
@@ -671,16 +671,16 @@ fn ur5e_seed() -> JointVector<6> {
 }
 
 #[test]
-fn lecture_rotation_is_zyz_0_90_0() {
+fn tool_z_along_base_x_is_zyz_0_90_0() {
     let r = symdyn_runtime::so3::zyz_to_matrix(0.0, PI / 2.0, 0.0);
-    assert!((r - lecture_rotation()).amax() < 1e-15);
+    assert!((r - tool_z_along_base_x()).amax() < 1e-15);
     // Tool z along base +x.
-    assert_eq!(lecture_rotation().column(2).into_owned(), Vector3::x());
+    assert_eq!(tool_z_along_base_x().column(2).into_owned(), Vector3::x());
 }
 
 #[test]
 fn circle_geometry_and_timing() {
-    let c = Circle::lecture(4.0);
+    let c = Circle::default_task(4.0);
     assert_eq!(c.u, Vector3::y());
     assert_eq!(c.v, Vector3::z());
     let n = 4000;
@@ -711,7 +711,7 @@ fn circle_geometry_and_timing() {
 #[cfg_attr(debug_assertions, ignore = "release only: 4001 IK solves")]
 #[test]
 fn circle_ik_path_meets_targets() {
-    let c = Circle::lecture(4.0);
+    let c = Circle::default_task(4.0);
     let path = solve_path(&Ur5e, &c, &ur5e_seed(), &PathOptions::default()).unwrap();
     assert_eq!(path.len(), 4001);
     let (mut dev, mut ori) = (0.0f64, 0.0f64);
@@ -774,7 +774,7 @@ fn track<C: Controller<6>>(c: &Circle, start: JointVector<6>, controller: &mut C
 )]
 #[test]
 fn circle_closed_loop_tracking() {
-    let c = Circle::lecture(4.0);
+    let c = Circle::default_task(4.0);
     let path = solve_path(&Ur5e, &c, &ur5e_seed(), &PathOptions::default()).unwrap();
     // The default: computed torque with feed-forward, ω = 20 rad/s, ζ = 1.
     let mut ct = ComputedTorque::new(&Ur5e, &path, Gains::from_natural_frequency(20.0, 1.0));
@@ -837,7 +837,7 @@ fn joint_path_reference_interpolates() {
 
 #[test]
 fn too_few_joints_is_an_error() {
-    let c = Circle::lecture(4.0);
+    let c = Circle::default_task(4.0);
     let err = solve_path(
         &symdyn_generated::Planar2r,
         &c,

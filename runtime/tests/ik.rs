@@ -613,7 +613,7 @@ fn lecture_example_converges_with_both_orientation_errors() {
     let target = lecture_target();
     let q0 = lecture_q0();
     for orientation in [OrientationError::Zyz, OrientationError::So3] {
-        let nr = NewtonRaphson::lecture(orientation);
+        let nr = NewtonRaphson::plain(orientation);
         assert_eq!(nr.kappa, 0.1);
         let t0 = Instant::now();
         let s = nr.solve(&robot, &target, &q0).unwrap();
@@ -997,7 +997,7 @@ fn all_solvers() -> (LevenbergMarquardt, NewtonRaphson, NewtonRaphson) {
     (
         LevenbergMarquardt::default(),
         NewtonRaphson::default(),
-        NewtonRaphson::lecture(OrientationError::Zyz),
+        NewtonRaphson::plain(OrientationError::Zyz),
     )
 }
 

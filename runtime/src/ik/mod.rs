@@ -272,7 +272,7 @@ pub trait IkSolver {
 ///
 /// ```
 /// use symdyn_runtime::ik::{IkSolver, NewtonRaphson, OrientationError, Solver};
-/// let solver: Solver = NewtonRaphson::lecture(OrientationError::Zyz).into();
+/// let solver: Solver = NewtonRaphson::plain(OrientationError::Zyz).into();
 /// assert!(matches!(solver, Solver::NewtonRaphson(_)));
 /// assert!(matches!(Solver::default(), Solver::LevenbergMarquardt(_)));
 /// ```

@@ -41,7 +41,7 @@ use crate::so3;
 ///     <limit lower="-3" upper="3" effort="1" velocity="1"/></joint></robot>"#;
 /// let robot = GenericRobot::<2>::new(Model::from_urdf_str(urdf, "<doc>").unwrap(), None).unwrap();
 /// let target = robot.fk(&[0.3, 0.4].into());
-/// let nr = NewtonRaphson::lecture(OrientationError::So3);
+/// let nr = NewtonRaphson::plain(OrientationError::So3);
 /// let sol = nr.solve(&robot, &target, &[0.0, 0.1].into()).unwrap();
 /// assert!(sol.converged);
 /// ```
@@ -82,9 +82,10 @@ impl Default for NewtonRaphson {
 }
 
 impl NewtonRaphson {
-    /// The lecture's setting: the given orientation error, Moore-Penrose `J⁺`,
-    /// `κ = 0.1`, joint limits ignored, 1e-6 m / 1e-6 rad, 2000 iterations.
-    pub fn lecture(orientation: OrientationError) -> Self {
+    /// The plain iteration, as in the lecture: the given orientation error,
+    /// Moore-Penrose `J⁺`, a small fixed step `κ = 0.1`, joint limits ignored
+    /// ([`JointLimits::Ignore`]), 1e-6 m / 1e-6 rad, 2000 iterations.
+    pub fn plain(orientation: OrientationError) -> Self {
         Self {
             orientation,
             kappa: 0.1,
