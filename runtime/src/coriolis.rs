@@ -3,7 +3,8 @@
 //! Wensing, "Numerical methods to compute the Coriolis matrix and Christoffel
 //! symbols for rigid-body systems" (J. Comput. Nonlinear Dyn., 2021).
 //!
-//! The convention is the lecture's (see `DESIGN.md`):
+//! The convention is the lecture's (README.md, "Conventions"): Christoffel
+//! symbols of the first kind
 //! `Γ_ijk = ½ (∂m_ij/∂q_k + ∂m_ik/∂q_j − ∂m_jk/∂q_i)`,
 //! `C_ij = Σ_k Γ_ijk q̇_k`. Of the many `C` with `C q̇` equal to the velocity
 //! torques, this is the only one with `Γ_ijk = Γ_ikj`; it also satisfies

@@ -666,9 +666,10 @@ fn panda_matches_the_published_modified_dh_table() {
     assert!((zero.rotation.column(2) + Vector3::z()).norm() <= TOL);
 }
 
-/// The awkward robot's joints in the documented order (DESIGN.md: "the order in
-/// which a depth-first walk from the root link meets the moving joints (URDF
-/// child order)"): the left arm's whole subtree before the right arm.
+/// The awkward robot's joints in the documented order (README.md,
+/// "Conventions": the order in which a depth-first walk from the root link
+/// meets the moving joints, children in URDF order): the left arm's whole
+/// subtree before the right arm.
 const AWKWARD_DFS_ORDER: [&str; 8] = [
     "torso_yaw",
     "lift",
@@ -903,8 +904,9 @@ fn vendor_ur5e_loads_and_equals_ur5e() {
     println!("vendor_ur5e vs ur5e: worst difference {worst:e} (rounding bound {rounding_bound:e})");
 }
 
-/// DESIGN.md's joint order on a tree: the order a depth-first walk meets the
-/// moving joints (the left arm is finished before the right one starts).
+/// The joint order on a tree (README.md, "Conventions"): the order a
+/// depth-first walk meets the moving joints (the left arm is finished before
+/// the right one starts).
 #[test]
 fn awkward_joint_order_is_depth_first() {
     assert_eq!(names(&load(AWKWARD)), AWKWARD_DFS_ORDER);

@@ -533,7 +533,7 @@ fn generic_robot_dynamics_uses_its_gravity() {
             trait_matches_free_functions::<N>(model, &mut rng(102))
         );
     }
-    // The default is DESIGN.md's [0, 0, −9.81].
+    // The default gravity is [0, 0, −9.81] in the base frame (README.md, "Conventions").
     let model = &robots(103)[0];
     let robot = GenericRobot::<1>::new(model.clone(), None).unwrap();
     let q = JointVector::<1>::new(0.4);
