@@ -83,7 +83,7 @@ pub struct SimConfig<const N: usize> {
     /// Viscous joint damping `b_i ≥ 0` (N·m·s/rad): the plant sees `τ − b∘q̇`.
     /// Default zero. The explicit integrators need `b_i · dt / m_i ≲ 2`
     /// (`m_i` the joint's effective inertia) to stay stable: a UR5e's wrist 3
-    /// (`m ≈ 3e-4 kg·m²`) tolerates `b ≲ 0.5` at 1 kHz.
+    /// (`m ≈ 2.6e-4 kg·m²`) tolerates `b ≲ 0.5` at 1 kHz.
     pub damping: JointVector<N>,
     /// Symmetric torque limits `|τ_i| ≤ limit_i` applied to the controller's
     /// command (`None`: unlimited, the default). Use `f64::INFINITY` for an

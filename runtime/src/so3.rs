@@ -212,7 +212,8 @@ pub fn zyz_to_matrix(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
 /// computed `φ`: near the singularity, where `φ` and `ψ` separately carry
 /// errors of order `ε / sin θ`, their combination `φ ± ψ` (all the matrix
 /// depends on) stays exact to rounding, so `zyz_to_matrix` gives `R` back to
-/// ~1e-15 for every `θ`.
+/// ~1e-15 for every `θ` with `sin θ ≥ ZYZ_GIMBAL_EPS` (below it, to within
+/// `sin θ`: see the next paragraph).
 ///
 /// Where `sin θ < ZYZ_GIMBAL_EPS` only `φ ± ψ` is defined (the first and last
 /// rotations share an axis); the choice made there is `ψ = 0`,

@@ -155,8 +155,9 @@ impl<const N: usize> Gains<N> {
     /// with inertia `M_ii`: `kp_i = M_ii ω²`, `kd_i = 2 ζ M_ii ω`.
     ///
     /// Scaling by the diagonal of the mass matrix (at the pose being held)
-    /// keeps the wrist joints, whose inertia is ~100× smaller than the
-    /// shoulder's, from being overdamped or, at a fixed control rate, unstable.
+    /// keeps the wrist joints, whose inertia is 10² to 10⁴ times smaller than
+    /// the shoulder's (UR5e), from being overdamped or, at a fixed control
+    /// rate, unstable.
     pub fn from_mass_matrix(m: &JointMatrix<N>, omega: f64, zeta: f64) -> Self {
         let d = m.diagonal();
         Self {

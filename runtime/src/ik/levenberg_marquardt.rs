@@ -87,8 +87,8 @@ impl Default for LevenbergMarquardt {
     /// `w` and `λ̄` were tuned on random reachable targets of a UR5e- and a
     /// Panda-like arm (see `tests/ik.rs`); a floor `λ̄` much above `1e-10`
     /// stalls the last Gauss-Newton steps at targets near a singularity
-    /// (`σ_min² ≈ 1e-8`), and `w = 1` doubles the iterations far from the
-    /// target.
+    /// (`σ_min² ≈ 1e-8`), and `w = 1` takes about 25 % (UR5e) and 60 %
+    /// (Panda) more iterations from random seeds.
     fn default() -> Self {
         Self {
             tolerances: Tolerances::default(),

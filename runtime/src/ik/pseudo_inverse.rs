@@ -174,7 +174,7 @@ impl<const N: usize> Svd<N> {
         // against others changes nothing that `solve` keeps. Without this
         // test a wide (6 × 7) Jacobian never meets the relative orthogonality
         // test — its extra column shrinks towards 1e-156 — and every call ran
-        // all 64 sweeps (89 µs instead of ~2 µs on the Panda).
+        // all 64 sweeps.
         let negligible = f64::EPSILON * f64::EPSILON * a.norm_squared();
         for _sweep in 0..64 {
             let mut rotated = false;
