@@ -3,11 +3,15 @@
 use clap::{Parser, Subcommand};
 use symdyn::runtime::Model;
 
+mod args;
 mod circle;
+mod controller;
 mod generate;
 mod ik;
 mod info;
 mod plot;
+mod progress;
+mod robot;
 mod simulate;
 
 /// Robot kinematics and dynamics generated from URDF.
