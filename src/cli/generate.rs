@@ -24,7 +24,8 @@ pub struct GenerateArgs {
     /// Gravity in the base frame, m/s².
     #[arg(long, num_args = 3, value_names = ["X", "Y", "Z"], allow_negative_numbers = true)]
     gravity: Option<Vec<f64>>,
-    /// Emit libm calls so the module compiles under #![no_std].
+    /// Emit code for #![no_std] crates (libm for square roots, and for sin/cos
+    /// only with the library's fast trig off; by default the module carries its own sincos).
     #[arg(long)]
     no_std: bool,
     /// Kinematics only: no dynamics functions.
