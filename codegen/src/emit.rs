@@ -13,7 +13,7 @@ use std::str::FromStr;
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::expr::{Graph, Id, Input, Node, OpCount};
+use crate::expr::{Angle, Graph, Id, Node, OpCount};
 use crate::signature::{Arg, Dim, Sizes};
 
 /// A function to emit.
@@ -221,6 +221,49 @@ struct Ctx<'g> {
     places: HashMap<Id, Place>,
     no_std: bool,
     split: bool,
+    /// Trig slot of each angle: `k` for `q[k]` itself, `nq + j` for the
+    /// `j`-th scaled angle (a mimic joint's).
+    slots: TrigSlots,
+}
+
+/// The angles whose sine and cosine a function needs, each with a slot.
+struct TrigSlots {
+    nq: usize,
+    scaled: Vec<Angle>,
+}
+
+impl TrigSlots {
+    fn slot(&self, a: Angle) -> usize {
+        if a.is_plain() {
+            a.input.index as usize
+        } else {
+            self.nq + self.scaled.binary_search(&a).expect("collected")
+        }
+    }
+    fn len(&self) -> usize {
+        self.nq + self.scaled.len()
+    }
+    /// The angle of slot `k` as emitted: `q[k]`, or `q[i] * scale`.
+    fn angle_tokens(&self, k: usize) -> TokenStream {
+        if k < self.nq {
+            let kl = Literal::usize_unsuffixed(k);
+            quote!(q[#kl])
+        } else {
+            let a = self.scaled[k - self.nq];
+            let il = Literal::usize_unsuffixed(a.input.index as usize);
+            let scale = f64_lit(a.scale());
+            quote!((q[#il] * #scale))
+        }
+    }
+    /// The names of slot `k`'s locals: `s3`/`c3`, or `sm0`/`cm0` for scaled angles.
+    fn names(&self, k: usize) -> (Ident, Ident) {
+        if k < self.nq {
+            (format_ident!("s{}", k), format_ident!("c{}", k))
+        } else {
+            let j = k - self.nq;
+            (format_ident!("sm{}", j), format_ident!("cm{}", j))
+        }
+    }
 }
 
 impl Ctx<'_> {
@@ -250,8 +293,8 @@ impl Ctx<'_> {
         }
     }
 
-    fn trig(&self, node: Node, i: Input) -> syn::Expr {
-        let k = i.index as usize;
+    fn trig(&self, node: Node, a: Angle) -> syn::Expr {
+        let k = self.slots.slot(a);
         let is_sin = matches!(node, Node::Sin(_));
         if self.split {
             ast::field(
@@ -259,11 +302,8 @@ impl Ctx<'_> {
                 if is_sin { 0 } else { 1 },
             )
         } else {
-            ast::path(if is_sin {
-                format_ident!("s{}", k)
-            } else {
-                format_ident!("c{}", k)
-            })
+            let (s, c) = self.slots.names(k);
+            ast::path(if is_sin { s } else { c })
         }
     }
 
@@ -352,26 +392,38 @@ pub fn emit_function(
 
     // Which inputs and trig values are used.
     let mut used_args = [false; Arg::ALL.len()];
-    // [sin used, cos used] per configuration variable.
+    // Scaled angles (of mimic joints) get trig slots after the coordinates'.
     let nq = sizes.nq;
-    let mut trig_used = vec![[false; 2]; nq];
+    let mut scaled: Vec<Angle> = (0..g.len())
+        .filter(|&i| live[i])
+        .filter_map(|i| match g.node(Id::from_index(i)) {
+            Node::Sin(a) | Node::Cos(a) if !a.is_plain() => Some(a),
+            _ => None,
+        })
+        .collect();
+    scaled.sort();
+    scaled.dedup();
+    let slots = TrigSlots { nq, scaled };
+    // [sin used, cos used] per trig slot.
+    let mut trig_used = vec![[false; 2]; slots.len()];
     for i in 0..g.len() {
         if !live[i] {
             continue;
         }
         match g.node(Id::from_index(i)) {
             Node::Input(x) => used_args[x.arg as usize] = true,
-            Node::Sin(x) => {
-                used_args[x.arg as usize] = true;
-                trig_used[x.index as usize][0] = true;
+            Node::Sin(a) => {
+                used_args[a.input.arg as usize] = true;
+                trig_used[slots.slot(a)][0] = true;
             }
-            Node::Cos(x) => {
-                used_args[x.arg as usize] = true;
-                trig_used[x.index as usize][1] = true;
+            Node::Cos(a) => {
+                used_args[a.input.arg as usize] = true;
+                trig_used[slots.slot(a)][1] = true;
             }
             _ => {}
         }
     }
+    let n_slots_trig = slots.len();
 
     let name = format_ident!("{}", spec.name);
     let doc: Vec<TokenStream> = spec.doc.iter().map(|d| quote!(#[doc = #d])).collect();
@@ -414,6 +466,7 @@ pub fn emit_function(
         places: HashMap::new(),
         no_std: opts.no_std,
         split,
+        slots,
     };
     let sin_cos = |q: TokenStream| {
         if opts.fast_trig {
@@ -428,9 +481,8 @@ pub fn emit_function(
     if !split {
         let mut body = Vec::new();
         for (k, used) in trig_used.iter().enumerate() {
-            let (s, c) = (format_ident!("s{}", k), format_ident!("c{}", k));
-            let kl = Literal::usize_unsuffixed(k);
-            let x = quote!(q[#kl]);
+            let (s, c) = ctx.slots.names(k);
+            let x = ctx.slots.angle_tokens(k);
             body.push(match (used, opts.no_std) {
                 _ if opts.fast_trig && used == &[true, true] => {
                     let call = sin_cos(x);
@@ -525,7 +577,14 @@ pub fn emit_function(
         })
         .collect();
     let call_args: Vec<Ident> = spec.args.iter().map(|&a| a.ident()).collect();
-    let nq_len = Dim::Nq.tokens();
+    let nq_len = match n_slots_trig - nq {
+        0 => Dim::Nq.tokens(),
+        extra => {
+            let nq = Dim::Nq.tokens();
+            let extra = Literal::usize_unsuffixed(extra);
+            quote!(#nq + #extra)
+        }
+    };
     let n_slots_l = Literal::usize_unsuffixed(n_slots);
     let mut parts = Vec::new();
     let mut calls = Vec::new();
@@ -553,11 +612,10 @@ pub fn emit_function(
         parts.push(syn::Item::Fn(item));
         calls.push(quote!(#part(#(#call_args,)* &sc, &mut w);));
     }
-    let sc_items: Vec<TokenStream> = (0..nq)
+    let sc_items: Vec<TokenStream> = (0..n_slots_trig)
         .map(|k| {
             if trig_used[k] != [false, false] {
-                let kl = Literal::usize_unsuffixed(k);
-                sin_cos(quote!(q[#kl]))
+                sin_cos(ctx.slots.angle_tokens(k))
             } else {
                 quote!((0.0, 1.0))
             }

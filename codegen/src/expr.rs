@@ -39,6 +39,37 @@ pub struct Input {
     pub index: u16,
 }
 
+/// The argument of a `sin`/`cos` node: `scale · input`. The scale is 1 for
+/// a joint angle and a mimic joint's multiplier for the angle it follows
+/// (its offset is folded in by the angle-sum identities).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
+pub struct Angle {
+    /// The input variable.
+    pub input: Input,
+    /// The scale, as `f64` bits.
+    pub scale: u64,
+}
+
+impl Angle {
+    /// `input` itself.
+    pub fn of(input: Input) -> Self {
+        Self {
+            input,
+            scale: 1.0f64.to_bits(),
+        }
+    }
+
+    /// The scale.
+    pub fn scale(self) -> f64 {
+        f64::from_bits(self.scale)
+    }
+
+    /// True when the angle is the input itself.
+    pub fn is_plain(self) -> bool {
+        self.scale() == 1.0
+    }
+}
+
 /// One node of the graph.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum Node {
@@ -46,10 +77,10 @@ pub enum Node {
     Const(u64),
     /// An input variable.
     Input(Input),
-    /// `sin` of an input.
-    Sin(Input),
-    /// `cos` of an input.
-    Cos(Input),
+    /// `sin` of an input times a constant.
+    Sin(Angle),
+    /// `cos` of an input times a constant.
+    Cos(Angle),
     /// `a + b`, `a ≤ b`.
     Add(Id, Id),
     /// `a · b`, `a ≤ b`.
@@ -186,21 +217,45 @@ impl Graph {
         self.value(id) == Some(0.0)
     }
 
-    /// `sin(input)`; `id` must be an input node.
-    pub fn sin(&mut self, id: Id) -> Id {
+    /// The angle `id` stands for: an input, or a constant times an input.
+    fn angle(&self, id: Id) -> Option<Angle> {
         match self.node(id) {
-            Node::Input(i) => self.intern(Node::Sin(i)),
-            Node::Const(b) => self.constant(f64::from_bits(b).sin()),
-            n => panic!("sin of a non-input node {n:?}"),
+            Node::Input(i) => Some(Angle::of(i)),
+            Node::Mul(c, x) => match (self.node(c), self.node(x)) {
+                (Node::Const(k), Node::Input(i)) => Some(Angle { input: i, scale: k }),
+                _ => None,
+            },
+            _ => None,
         }
     }
 
-    /// `cos(input)`; `id` must be an input node.
+    /// `sin(x)`; `id` must be an input, a constant times an input (either
+    /// possibly negated), or a constant.
+    pub fn sin(&mut self, id: Id) -> Id {
+        if let Node::Neg(x) = self.node(id) {
+            let s = self.sin(x);
+            return self.neg(s);
+        }
+        if let Node::Const(b) = self.node(id) {
+            return self.constant(f64::from_bits(b).sin());
+        }
+        match self.angle(id) {
+            Some(a) => self.intern(Node::Sin(a)),
+            None => panic!("sin of a node that is not a scaled input: {:?}", self.node(id)),
+        }
+    }
+
+    /// `cos(x)`, for the arguments [`Graph::sin`] takes.
     pub fn cos(&mut self, id: Id) -> Id {
-        match self.node(id) {
-            Node::Input(i) => self.intern(Node::Cos(i)),
-            Node::Const(b) => self.constant(f64::from_bits(b).cos()),
-            n => panic!("cos of a non-input node {n:?}"),
+        if let Node::Neg(x) = self.node(id) {
+            return self.cos(x);
+        }
+        if let Node::Const(b) = self.node(id) {
+            return self.constant(f64::from_bits(b).cos());
+        }
+        match self.angle(id) {
+            Some(a) => self.intern(Node::Cos(a)),
+            None => panic!("cos of a node that is not a scaled input: {:?}", self.node(id)),
         }
     }
 
@@ -382,17 +437,22 @@ impl Graph {
                     Some(&t) => t,
                     None => self.zero(),
                 },
-                Node::Sin(i) => match tangent.get(&i) {
+                // d sin(k x) = k cos(k x) dx, d cos(k x) = −k sin(k x) dx.
+                Node::Sin(a) => match tangent.get(&a.input) {
                     Some(&t) => {
-                        let c = self.intern(Node::Cos(i));
-                        self.mul(c, t)
+                        let c = self.intern(Node::Cos(a));
+                        let k = self.constant(a.scale());
+                        let kt = self.mul(k, t);
+                        self.mul(c, kt)
                     }
                     None => self.zero(),
                 },
-                Node::Cos(i) => match tangent.get(&i) {
+                Node::Cos(a) => match tangent.get(&a.input) {
                     Some(&t) => {
-                        let s = self.intern(Node::Sin(i));
-                        let st = self.mul(s, t);
+                        let s = self.intern(Node::Sin(a));
+                        let k = self.constant(a.scale());
+                        let kt = self.mul(k, t);
+                        let st = self.mul(s, kt);
                         self.neg(st)
                     }
                     None => self.zero(),
@@ -442,8 +502,8 @@ impl Graph {
             val[i] = match *node {
                 Node::Const(b) => f64::from_bits(b),
                 Node::Input(x) => inputs(x),
-                Node::Sin(x) => inputs(x).sin(),
-                Node::Cos(x) => inputs(x).cos(),
+                Node::Sin(a) => (a.scale() * inputs(a.input)).sin(),
+                Node::Cos(a) => (a.scale() * inputs(a.input)).cos(),
                 Node::Add(a, b) => val[a.index()] + val[b.index()],
                 Node::Mul(a, b) => val[a.index()] * val[b.index()],
                 Node::Neg(a) => -val[a.index()],
@@ -470,8 +530,8 @@ impl Graph {
                     live[b.index()] = true;
                 }
                 Node::Neg(a) | Node::Sqrt(a) => live[a.index()] = true,
-                Node::Sin(x) | Node::Cos(x) => {
-                    if let Some(&id) = self.lookup.get(&Node::Input(x)) {
+                Node::Sin(a) | Node::Cos(a) => {
+                    if let Some(&id) = self.lookup.get(&Node::Input(a.input)) {
                         live[id.index()] = true;
                     }
                 }

@@ -11,7 +11,14 @@ use crate::kinematics::SymModel;
 /// The parent of each velocity coordinate in the tree of coordinates
 /// (Featherstone's `λ`, expanded to multi-DoF joints): the joint's previous
 /// coordinate, else the last coordinate of the nearest ancestor joint that has one.
+///
+/// Mimic joints couple coordinates across branches, so `M` loses the tree's
+/// sparsity: then every coordinate's parent is the previous one, and the
+/// factorisation is the dense one.
 pub fn dof_parents(model: &Model) -> Vec<Option<usize>> {
+    if model.mimic_joints().next().is_some() {
+        return (0..model.nv()).map(|k| k.checked_sub(1)).collect();
+    }
     let mut parent = vec![None; model.nv()];
     for joint in &model.joints {
         let mut above = joint.parent;

@@ -29,29 +29,68 @@ impl<'m> SymJoint<'m> {
     /// vector; the joint reads its own coordinates from `idx_q`).
     pub fn transform(&self, g: &mut Graph, q: &[Id]) -> SymTransform {
         let origin = g.tc(&self.joint.origin);
-        let motion = self.joint_motion(g, &q[self.joint.q_range()]);
+        let motion = self.joint_motion(g, q);
         g.compose(&origin, &motion)
     }
 
-    /// The configuration map: joint frame → body frame for the joint's own
-    /// coordinates `q_j`.
-    fn joint_motion(&self, g: &mut Graph, q_j: &[Id]) -> SymTransform {
+    /// The coordinate of this joint whose rate drives it, and the factor:
+    /// `(idx_v, 1)`, or `(source idx_v, multiplier)` for a mimic joint.
+    pub fn driver(&self) -> (usize, f64) {
+        match &self.joint.mimic {
+            Some(m) => (m.idx_v, m.multiplier),
+            None => (self.joint.idx_v, 1.0),
+        }
+    }
+
+    /// The joint's rate from a velocity-sized vector (`q̇` or `q̈`):
+    /// its own entry, or `multiplier ·` the source's for a mimic joint.
+    pub fn rate(&self, g: &mut Graph, v: &[Id]) -> Id {
+        let (k, a) = self.driver();
+        let a = g.constant(a);
+        g.mul(a, v[k])
+    }
+
+    /// `(multiplier · q_source, offset)` for a mimic joint, `(q_own, 0)` otherwise.
+    fn position(&self, g: &mut Graph, q: &[Id]) -> (Id, f64) {
+        match &self.joint.mimic {
+            Some(m) => {
+                let a = g.constant(m.multiplier);
+                (g.mul(a, q[m.idx_q]), m.offset)
+            }
+            None => (q[self.joint.idx_q], 0.0),
+        }
+    }
+
+    /// The configuration map: joint frame → body frame.
+    fn joint_motion(&self, g: &mut Graph, q: &[Id]) -> SymTransform {
         let axis = &self.joint.axis;
+        let (x, offset) = self.position(g, q);
         let one = g.one();
         let zero = g.zero();
         match self.joint.kind {
             JointKind::Prismatic => {
                 let a = g.v3c(axis);
+                let b = g.constant(offset);
+                let d = g.add(x, b);
                 SymTransform {
                     r: [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
-                    p: g.vscale(q_j[0], &a),
+                    p: g.vscale(d, &a),
                 }
             }
             JointKind::Revolute | JointKind::Continuous => {
                 // Rodrigues in coefficient form, R = a aᵀ + cos q (1 − a aᵀ) + sin q [a]×:
                 // every entry is k0 + k1·cos + k2·sin with constant k's, so an axis-aligned
                 // axis folds to the familiar sparse matrix.
-                let (s, c) = (g.sin(q_j[0]), g.cos(q_j[0]));
+                let (s, c) = (g.sin(x), g.cos(x));
+                // A mimic offset b by the angle-sum identities: sin(x + b), cos(x + b).
+                let (s, c) = if offset == 0.0 {
+                    (s, c)
+                } else {
+                    let (sb, cb) = (g.constant(offset.sin()), g.constant(offset.cos()));
+                    let (s_cb, c_sb) = (g.mul(s, cb), g.mul(c, sb));
+                    let (c_cb, s_sb) = (g.mul(c, cb), g.mul(s, sb));
+                    (g.add(s_cb, c_sb), g.sub(c_cb, s_sb))
+                };
                 let aat = axis * axis.transpose();
                 let skew = axis.cross_matrix();
                 let r = std::array::from_fn(|i| {

@@ -117,7 +117,8 @@ impl<'m> SymModel<'m> {
         let mut cols = vec![[zero; 6]; self.model.nv()];
         let Some(b) = link.body else { return cols };
         for j in self.model.path_to(b) {
-            let s = self.joint(j).motion_subspace(&mut self.g);
+            let joint = self.joint(j);
+            let s = joint.motion_subspace(&mut self.g);
             let pose = self.pose[j];
             let g = &mut self.g;
             let w = g.mv(&pose.r, &s.angular);
@@ -127,7 +128,14 @@ impl<'m> SymModel<'m> {
                 let wxr = g.cross(&w, &r);
                 v = g.vadd(&v, &wxr);
             }
-            cols[self.model.joints[j].idx_v] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+            // A mimic joint's column adds to its source's, times the multiplier.
+            let (k, a) = joint.driver();
+            let a = g.constant(a);
+            let col = [v[0], v[1], v[2], w[0], w[1], w[2]];
+            for (r, &x) in col.iter().enumerate() {
+                let ax = g.mul(a, x);
+                cols[k][r] = g.add(cols[k][r], ax);
+            }
         }
         cols
     }

@@ -28,7 +28,8 @@ pub fn velocities(sm: &mut SymModel, qd: &[Id]) -> Vec<SymMotion> {
             None => SymMotion::zero(g),
         };
         let s = joint.motion_subspace(g);
-        let vj = s.scale(g, qd[joint.joint.idx_v]);
+        let qd_j = joint.rate(g, qd);
+        let vj = s.scale(g, qd_j);
         v.push(v_in.add(g, &vj));
     }
     v
@@ -58,9 +59,9 @@ pub fn rnea(sm: &mut SymModel, qd: &[Id], qdd: &[Id], gravity: &Vector3<f64>) ->
         // The parent's acceleration seen in this body's frame.
         let a_in = x.inv_act_motion(g, &a_parent);
         let s = joint.motion_subspace(g);
-        let k = joint.joint.idx_v;
-        let s_qd = s.scale(g, qd[k]);
-        let s_qdd = s.scale(g, qdd[k]);
+        let (qd_j, qdd_j) = (joint.rate(g, qd), joint.rate(g, qdd));
+        let s_qd = s.scale(g, qd_j);
+        let s_qdd = s.scale(g, qdd_j);
         let v_in = x.inv_act_motion(g, &v_parent);
         a.push(joint.accelerate(g, &a_in, &v_in, &v[i], &s_qd, &s_qdd));
         let ia = inertia.mul_motion(g, &a[i]);
@@ -73,13 +74,19 @@ pub fn rnea(sm: &mut SymModel, qd: &[Id], qdd: &[Id], gravity: &Vector3<f64>) ->
 /// The backward pass shared by [`rnea`] and [`generalized_momentum`]: from
 /// the leaves, each joint projects the force of its whole subtree on its
 /// motion subspace (`τ_i = Sᵀ f_i`) and hands it to its parent (`f_λ += X f_i`).
+/// A mimic joint's projection goes to its source, times the multiplier
+/// (`τ_r = Sᵀ τ` with the constant selection matrix of the mimic constraint).
 fn backward_pass(sm: &mut SymModel, mut f: Vec<SymForce>) -> Vec<Id> {
     let mut tau = vec![sm.g.zero(); sm.model.nv()];
     for i in (0..sm.model.bodies()).rev() {
         let joint = sm.joint(i);
         let g = &mut sm.g;
         let s = joint.motion_subspace(g);
-        tau[joint.joint.idx_v] = s.dot(g, &f[i]);
+        let t = s.dot(g, &f[i]);
+        let (k, a) = joint.driver();
+        let a = g.constant(a);
+        let at = g.mul(a, t);
+        tau[k] = g.add(tau[k], at);
         if let Some(p) = joint.joint.parent {
             let to_parent = sm.local[i].act_force(g, &f[i]);
             f[p] = f[p].add(g, &to_parent);

@@ -93,6 +93,41 @@ impl fmt::Display for ModelError {
     }
 }
 
+/// A flaw in a robot description that does not stop it loading: a
+/// non-physical inertia from CAD rounding or a placeholder, a `<mimic>` in a
+/// fixed joint. Displayed like [`ModelError`], `FILE: ELEMENT: PROBLEM`.
+/// [`Model::refuse_warnings`](crate::Model::refuse_warnings) turns them into
+/// errors for pipelines that want strictness.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModelWarning {
+    /// The file (or `<string>`) being read.
+    pub file: String,
+    /// The element at fault, e.g. `link "antenna" (line 40)`.
+    pub element: String,
+    /// The category: the error it would be under strict loading.
+    pub kind: ModelErrorKind,
+    /// The problem, for people.
+    pub problem: String,
+}
+
+impl fmt::Display for ModelWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}: {}: {}",
+            OneLine(&self.file),
+            OneLine(&self.element),
+            OneLine(&self.problem)
+        )
+    }
+}
+
+impl From<ModelWarning> for ModelError {
+    fn from(w: ModelWarning) -> Self {
+        ModelError::new(w.file, w.element, w.kind, w.problem)
+    }
+}
+
 /// Text shown on one line: control and bidirectional-override characters
 /// escaped. Every symdyn error message is displayed through it, so a name
 /// with a newline (or a right-to-left override) cannot forge a second line.

@@ -10,8 +10,12 @@
 //!   unit joint velocity, in body coordinates ([`Joint::motion_subspace`]).
 //!
 //! The recursive algorithms touch joints only through these, so a new kind of
-//! joint (a free-flyer root with `nq = 7, nv = 6`, a mimic joint with
-//! `nq = nv = 0`) is a new [`JointKind`], not a change to each algorithm.
+//! joint (a free-flyer root with `nq = 7, nv = 6`) is a new [`JointKind`], not
+//! a change to each algorithm.
+//!
+//! A *mimic* joint ([`Joint::mimic`]) moves as its kind says, but has no
+//! coordinates of its own (`nq = nv = 0`): its position is
+//! `multiplier · q_source + offset`, its velocity `multiplier · v_source`.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -60,6 +64,23 @@ impl JointKind {
     }
 }
 
+/// The constraint of a mimic joint: `q = multiplier · q_source + offset`,
+/// where the source is an independent joint (chains of mimics are resolved
+/// when the model is built).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mimic {
+    /// Index of the source joint in [`Model::joints`](crate::Model::joints).
+    pub joint: usize,
+    /// Index of the source's coordinate in `q`.
+    pub idx_q: usize,
+    /// Index of the source's coordinate in `v`.
+    pub idx_v: usize,
+    /// `multiplier` of the URDF (1 when not given).
+    pub multiplier: f64,
+    /// `offset` of the URDF (0 when not given), m or rad.
+    pub offset: f64,
+}
+
 /// One moving joint and the body it moves.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Joint {
@@ -90,17 +111,28 @@ pub struct Joint {
     pub child_link: String,
     /// Mass properties of the moved body (with rigidly attached links lumped in), body frame.
     pub inertia: Inertia,
+    /// `Some` for a mimic joint, which then has no coordinates of its own.
+    pub mimic: Option<Mimic>,
 }
 
 impl Joint {
-    /// Number of configuration coordinates.
+    /// Number of configuration coordinates of its own (0 for a mimic joint).
     pub fn nq(&self) -> usize {
-        self.kind.nq()
+        if self.mimic.is_some() { 0 } else { self.kind.nq() }
     }
 
-    /// Number of velocity coordinates.
+    /// Number of velocity coordinates of its own (0 for a mimic joint).
     pub fn nv(&self) -> usize {
-        self.kind.nv()
+        if self.mimic.is_some() { 0 } else { self.kind.nv() }
+    }
+
+    /// The joint's position in configuration `q`: its own coordinate, or
+    /// `multiplier · q_source + offset` for a mimic joint.
+    pub fn position(&self, q: &[f64]) -> f64 {
+        match &self.mimic {
+            Some(m) => m.multiplier * q[m.idx_q] + m.offset,
+            None => q[self.idx_q],
+        }
     }
 
     /// The joint's own coordinates in the configuration vector `q`.
@@ -132,7 +164,7 @@ impl Joint {
     /// `parent body frame → body frame` in configuration `q` (the whole
     /// configuration vector; the joint reads its own coordinates).
     pub fn transform(&self, q: &[f64]) -> RigidTransform {
-        self.origin.compose(&self.joint_motion(&q[self.q_range()]))
+        self.origin.compose(&self.joint_motion(&[self.position(q)]))
     }
 
     /// The joint's motion subspace `S` in body coordinates: the body's

@@ -40,9 +40,9 @@ pub mod testing;
 pub mod transform;
 mod urdf;
 
-pub use error::{ModelError, ModelErrorKind};
+pub use error::{ModelError, ModelErrorKind, ModelWarning};
 pub use inertia::Inertia;
-pub use joint::{Joint, JointKind, axis_angle};
+pub use joint::{Joint, JointKind, Mimic, axis_angle};
 pub use model::{LinkFrame, Model};
 pub use spatial::{Force, Motion, SpatialInertia};
 pub use transform::RigidTransform;

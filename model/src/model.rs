@@ -16,7 +16,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use crate::error::{ModelError, ModelErrorKind};
+use crate::error::{ModelError, ModelErrorKind, ModelWarning};
 use crate::joint::Joint;
 use crate::transform::RigidTransform;
 /// Where a URDF link sits in the model: on which body, at which offset.
@@ -46,9 +46,28 @@ pub struct Model {
     pub joints: Vec<Joint>,
     /// Every URDF link, in depth-first order.
     pub links: Vec<LinkFrame>,
+    /// What loading tolerated (see [`Model::warnings`]).
+    pub warnings: Vec<ModelWarning>,
 }
 
 impl Model {
+    /// Flaws that loading tolerated, one per offending element, in file
+    /// order: inertias that are not physical (beyond rounding noise, which
+    /// is not even a warning) and `<mimic>` elements of fixed joints. The
+    /// model uses the values as given, as Pinocchio and Drake do.
+    pub fn warnings(&self) -> &[ModelWarning] {
+        &self.warnings
+    }
+
+    /// The model, or the first warning as an error: strict loading, for
+    /// pipelines that must not accept a flawed file.
+    pub fn refuse_warnings(self) -> Result<Self, ModelError> {
+        match self.warnings.first() {
+            Some(w) => Err(w.clone().into()),
+            None => Ok(self),
+        }
+    }
+
     /// Degrees of freedom: the length of the velocity vector, [`Model::nv`].
     pub fn dof(&self) -> usize {
         self.nv()
@@ -181,12 +200,59 @@ impl Model {
 
     /// Lower joint limits.
     pub fn q_min(&self) -> Vec<f64> {
-        self.joints.iter().map(|j| j.lower).collect()
+        self.independent_joints().map(|j| j.lower).collect()
     }
 
     /// Upper joint limits.
     pub fn q_max(&self) -> Vec<f64> {
-        self.joints.iter().map(|j| j.upper).collect()
+        self.independent_joints().map(|j| j.upper).collect()
+    }
+
+    /// The joints with coordinates of their own (not mimic joints), in
+    /// coordinate order.
+    pub fn independent_joints(&self) -> impl Iterator<Item = &Joint> {
+        self.joints.iter().filter(|j| j.mimic.is_none())
+    }
+
+    /// The mimic joints, in model order.
+    pub fn mimic_joints(&self) -> impl Iterator<Item = &Joint> {
+        self.joints.iter().filter(|j| j.mimic.is_some())
+    }
+
+    /// The same tree with every mimic constraint removed: each mimic joint
+    /// gets a coordinate of its own. With [`Model::mimic_map`], the
+    /// independent computation the reduced dynamics are checked against.
+    pub fn without_mimics(&self) -> Model {
+        let mut full = self.clone();
+        let (mut nq, mut nv) = (0, 0);
+        for j in &mut full.joints {
+            j.mimic = None;
+            j.idx_q = nq;
+            j.idx_v = nv;
+            nq += j.nq();
+            nv += j.nv();
+        }
+        full
+    }
+
+    /// The constraint of the mimic joints as an affine map from this model's
+    /// coordinates to those of [`Model::without_mimics`]:
+    /// `q_full = S q + b` and `v_full = S v`. Returns `S` row-major
+    /// (`full nv` rows × `nv` columns) and `b`.
+    pub fn mimic_map(&self) -> (Vec<Vec<f64>>, Vec<f64>) {
+        let rows = self.bodies();
+        let mut s = vec![vec![0.0; self.nv()]; rows];
+        let mut b = vec![0.0; rows];
+        for (i, j) in self.joints.iter().enumerate() {
+            match &j.mimic {
+                Some(m) => {
+                    s[i][m.idx_v] = m.multiplier;
+                    b[i] = m.offset;
+                }
+                None => s[i][j.idx_v] = 1.0,
+            }
+        }
+        (s, b)
     }
 
     /// Map from joint name to index.

@@ -12,7 +12,7 @@ use std::collections::{HashMap, HashSet};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use quick_xml::events::{BytesStart, Event};
 
-use crate::error::{ModelError, ModelErrorKind as K};
+use crate::error::{ModelError, ModelErrorKind as K, ModelWarning};
 use crate::inertia::Inertia;
 use crate::joint::{Joint, JointKind};
 use crate::model::{LinkFrame, Model};
@@ -695,13 +695,26 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
         }
     }
 
-    // Every number is finite; inertias are physical.
+    // Every number is finite; inertias that are not physical are warned about.
     let mut inertias = Vec::with_capacity(robot.links.len());
+    let mut warnings = Vec::new();
     for l in &robot.links {
-        inertias.push(link_inertia(l).map_err(|(kind, p)| err(link_el(&l.name), kind, p))?);
+        let (inertia, flaw) =
+            link_inertia(l).map_err(|(kind, p)| err(link_el(&l.name), kind, p))?;
+        if let Some(problem) = flaw {
+            warnings.push(ModelWarning {
+                file: source.to_string(),
+                element: link_el(&l.name),
+                kind: K::InvalidInertia,
+                problem: format!("{problem}; used as given"),
+            });
+        }
+        inertias.push(inertia);
     }
 
     // Structure: links exist, one parent each, supported types.
+    // Mimic joints: joint name → (source joint name, multiplier, offset).
+    let mut mimics: HashMap<&str, (&str, f64, f64)> = HashMap::new();
     let mut parent_of: HashMap<&str, &str> = HashMap::new();
     let mut children: HashMap<&str, Vec<usize>> = HashMap::new();
     for (ji, j) in robot.joints.iter().enumerate() {
@@ -750,14 +763,23 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
             _ => {}
         }
         if let Some(m) = &j.mimic {
-            return Err(err(
-                el,
-                K::Mimic,
-                format!(
-                    "mimics joint \"{}\"; mimic joints are not supported (symdyn refuses rather than drop the constraint)",
-                    m.joint.escape_debug()
-                ),
-            ));
+            if j.joint_type == urdf_rs::JointType::Fixed {
+                warnings.push(ModelWarning {
+                    file: source.to_string(),
+                    element: el.clone(),
+                    kind: K::Mimic,
+                    problem: format!(
+                        "is fixed, so its <mimic joint=\"{}\"> means nothing; ignored",
+                        m.joint.escape_debug()
+                    ),
+                });
+            } else {
+                let (a, b) = (m.multiplier.unwrap_or(1.0), m.offset.unwrap_or(0.0));
+                if !(a.is_finite() && b.is_finite()) {
+                    return Err(err(el, K::NonFinite, "<mimic> has a non-finite number".into()));
+                }
+                mimics.insert(j.name.as_str(), (m.joint.as_str(), a, b));
+            }
         }
         let finite = j
             .origin
@@ -810,6 +832,7 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
         root_link: root.to_string(),
         joints: Vec::new(),
         links: Vec::new(),
+        warnings,
     };
     // Stack entries: (link, parent body, parent body → link frame, the moving
     // joint that leads to it). A moving joint gets its index when the walk
@@ -826,9 +849,8 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
             None => (parent_body, origin),
             Some(j) => {
                 let index = model.joints.len();
-                let (idx_q, idx_v) = (model.nq(), model.nv());
                 model.joints.push(
-                    moving_joint(j, parent_body, origin, idx_q, idx_v)
+                    moving_joint(j, parent_body, origin)
                         .map_err(|(k, p)| err(joint_el(&j.name), k, p))?,
                 );
                 (Some(index), RigidTransform::identity())
@@ -878,18 +900,96 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
         ));
     }
     check_derived(&model).map_err(|(element, problem)| err(element, K::NonFinite, problem))?;
+    coordinates(&mut model, &mimics, &robot).map_err(|(name, kind, p)| err(joint_el(&name), kind, p))?;
     Ok(model)
 }
 
+/// Resolves mimic joints to independent sources (chains composed:
+/// `a₂(a₁ q + b₁) + b₂`), then numbers the coordinates: each independent joint
+/// gets the next `idx_q`/`idx_v` in depth-first order, a mimic joint none.
+fn coordinates(
+    model: &mut Model,
+    mimics: &HashMap<&str, (&str, f64, f64)>,
+    robot: &urdf_rs::Robot,
+) -> Result<(), (String, K, String)> {
+    let index: HashMap<String, usize> = model
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| (j.name.clone(), i))
+        .collect();
+    let mut resolved: Vec<Option<(usize, f64, f64)>> = vec![None; model.joints.len()];
+    for (i, joint) in model.joints.iter().enumerate() {
+        let Some(&(first, mut a, mut b)) = mimics.get(joint.name.as_str()) else {
+            continue;
+        };
+        let mut source = first;
+        let mut seen = vec![joint.name.as_str()];
+        loop {
+            if seen.contains(&source) {
+                let cycle: Vec<String> = seen.iter().map(|n| format!("\"{}\"", n.escape_debug())).collect();
+                return Err((
+                    joint.name.clone(),
+                    K::Mimic,
+                    format!("mimic joints {} follow each other in a cycle, so none has a value", cycle.join(" → ")),
+                ));
+            }
+            let Some(&si) = index.get(source) else {
+                let fixed = robot.joints.iter().any(|j| j.name == source);
+                let problem = if fixed {
+                    format!("mimics joint \"{}\", which is fixed: it has no position to follow", source.escape_debug())
+                } else {
+                    format!("mimics joint \"{}\", which does not exist", source.escape_debug())
+                };
+                return Err((joint.name.clone(), K::Mimic, problem));
+            };
+            match mimics.get(source) {
+                // The source follows another joint in turn: compose.
+                Some(&(next, a2, b2)) => {
+                    seen.push(source);
+                    b += a * b2;
+                    a *= a2;
+                    source = next;
+                }
+                None => {
+                    resolved[i] = Some((si, a, b));
+                    break;
+                }
+            }
+        }
+    }
+    let (mut nq, mut nv) = (0, 0);
+    for (i, r) in resolved.iter().enumerate() {
+        let joint = &mut model.joints[i];
+        joint.idx_q = nq;
+        joint.idx_v = nv;
+        if r.is_none() {
+            nq += joint.kind.nq();
+            nv += joint.kind.nv();
+        }
+    }
+    for (i, r) in resolved.into_iter().enumerate() {
+        if let Some((source, multiplier, offset)) = r {
+            let (idx_q, idx_v) = (model.joints[source].idx_q, model.joints[source].idx_v);
+            model.joints[i].mimic = Some(crate::joint::Mimic {
+                joint: source,
+                idx_q,
+                idx_v,
+                multiplier,
+                offset,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The [`Joint`] for a revolute, continuous or prismatic URDF joint whose
-/// parent body is `parent` and whose origin (from that body's frame) is `origin`;
-/// its coordinates start at `idx_q` in `q` and `idx_v` in `v`.
+/// parent body is `parent` and whose origin (from that body's frame) is
+/// `origin`; its coordinates and mimic constraint are set by [`coordinates`].
 fn moving_joint(
     j: &urdf_rs::Joint,
     parent: Option<usize>,
     origin: RigidTransform,
-    idx_q: usize,
-    idx_v: usize,
 ) -> Result<Joint, (K, String)> {
     let kind = match j.joint_type {
         urdf_rs::JointType::Revolute => JointKind::Revolute,
@@ -932,8 +1032,8 @@ fn moving_joint(
         name: j.name.clone(),
         kind,
         parent,
-        idx_q,
-        idx_v,
+        idx_q: 0,
+        idx_v: 0,
         origin,
         axis: (axis / norm).map(|x| if x.abs() < 1e-15 { 0.0 } else { x }),
         lower,
@@ -942,6 +1042,7 @@ fn moving_joint(
         effort_limit: positive_or_inf(j.limit.effort, "effort")?,
         child_link: j.child.link.clone(),
         inertia: Inertia::zero(),
+        mimic: None,
     })
 }
 
@@ -1006,8 +1107,11 @@ fn limits(j: &urdf_rs::Joint, kind: JointKind) -> Result<(f64, f64), (K, String)
     Ok((lo, hi))
 }
 
-/// A link's `<inertial>` in the link frame, validated.
-fn link_inertia(l: &urdf_rs::Link) -> Result<Inertia, (K, String)> {
+/// A link's `<inertial>` in the link frame, validated: non-finite numbers and
+/// negative mass are errors; an inertia matrix that no rigid body has (beyond
+/// a tolerance of 1e-9 of its largest principal moment, which absorbs
+/// rounding noise) is returned with the problem, to be warned about.
+fn link_inertia(l: &urdf_rs::Link) -> Result<(Inertia, Option<String>), (K, String)> {
     let i = &l.inertial;
     let m = i.mass.value;
     let t = &i.inertia;
@@ -1043,33 +1147,29 @@ fn link_inertia(l: &urdf_rs::Link) -> Result<Inertia, (K, String)> {
     }
     let scale = eig.iter().fold(0.0f64, |a, &b| a.max(b.abs())).max(1e-300);
     let tol = 1e-9 * scale;
+    let mut flaw = None;
     if eig.iter().any(|&e| e < -tol) {
-        return Err((
-            K::InvalidInertia,
-            format!(
-                "<inertia> is not positive semi-definite (principal moments {:.6e}, {:.6e}, {:.6e})",
-                eig[0], eig[1], eig[2]
-            ),
+        flaw = Some(format!(
+            "<inertia> is not positive semi-definite (principal moments {:.6e}, {:.6e}, {:.6e})",
+            eig[0], eig[1], eig[2]
         ));
     }
     for k in 0..3 {
         let (a, b, c) = (eig[k], eig[(k + 1) % 3], eig[(k + 2) % 3]);
-        if a + b < c - tol {
-            return Err((
-                K::InvalidInertia,
-                format!(
-                    "<inertia> violates the triangle inequality (principal moments {:.6e} + {:.6e} < {:.6e}); no rigid body has it",
-                    a, b, c
-                ),
+        if flaw.is_none() && a + b < c - tol {
+            flaw = Some(format!(
+                "<inertia> violates the triangle inequality (principal moments {:.6e} + {:.6e} < {:.6e}); no rigid body has it",
+                a, b, c
             ));
         }
     }
     let frame = RigidTransform::from_rpy_xyz(i.origin.rpy.0, i.origin.xyz.0);
-    Ok(Inertia {
+    let inertia = Inertia {
         mass: m,
         com: frame.translation,
         inertia: frame.rotation * local * frame.rotation.transpose(),
-    })
+    };
+    Ok((inertia, flaw))
 }
 
 #[cfg(test)]
