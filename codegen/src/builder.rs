@@ -132,6 +132,13 @@ impl Builder {
         self
     }
 
+    /// Refuse a URDF that loads only with warnings (a non-physical inertia,
+    /// a `<mimic>` in a fixed joint); default false: warn and generate.
+    pub fn strict(mut self, yes: bool) -> Self {
+        self.options.strict = yes;
+        self
+    }
+
     /// Largest emitted function body before it is split into parts.
     pub fn max_statements(mut self, n: usize) -> Self {
         self.options.max_statements = n;
@@ -182,7 +189,12 @@ impl Builder {
                     .unwrap_or_default(),
             ),
         };
-        let generated = self.generate_source()?;
+        let model = Model::from_urdf_file(&self.urdf)?;
+        // A build script's warnings reach the user through cargo.
+        for w in model.warnings() {
+            println!("cargo:warning={w}");
+        }
+        let generated = generate(&model, &self.options)?;
         let path = out_dir.join(format!("{module}.rs"));
         // Write only on change so dependants are not rebuilt needlessly.
         if std::fs::read_to_string(&path).ok().as_deref() != Some(generated.source.as_str()) {

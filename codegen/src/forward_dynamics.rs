@@ -3,6 +3,7 @@
 //! factorisation from the leaves causes no fill-in on a tree: only entries
 //! between a body and its ancestors are touched.
 
+use nalgebra::{DMatrix, SymmetricEigen};
 use symdyn_model::Model;
 
 use crate::expr::Id;
@@ -91,4 +92,64 @@ pub fn solve_mass_matrix(sm: &mut SymModel, m: &[Vec<Id>], rhs: &[Id]) -> Result
         }
     }
     Ok(x)
+}
+
+/// Why the mass matrix cannot be inverted at a sampled configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Indefinite {
+    /// The configuration.
+    pub q: Vec<f64>,
+    /// The smallest and the largest eigenvalue of `M(q)` there.
+    pub eigenvalues: (f64, f64),
+    /// The coordinates that carry the eigenvector of the smallest eigenvalue.
+    pub coordinates: Vec<usize>,
+}
+
+/// Evaluates `M` (constant inertial parameters) at `q = 0` and at a few fixed
+/// configurations spread over the joint ranges, and reports the first at
+/// which it is not positive definite: the safety net for inertias that load
+/// with a warning. A structurally zero pivot is caught earlier, by
+/// [`solve_mass_matrix`].
+pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indefinite> {
+    let n = sm.model.nv();
+    let flat: Vec<Id> = m.iter().flatten().copied().collect();
+    let ranges: Vec<(f64, f64)> = sm
+        .model
+        .independent_joints()
+        .map(|j| {
+            let bound = if j.kind.is_rotational() { core::f64::consts::PI } else { 0.5 };
+            (j.lower.max(-bound), j.upper.min(bound))
+        })
+        .collect();
+    for sample in 0..4 {
+        // Fixed, irregular points: sample 0 is q = 0 clamped into the limits.
+        let q: Vec<f64> = ranges
+            .iter()
+            .enumerate()
+            .map(|(k, &(lo, hi))| {
+                let t = if sample == 0 {
+                    0.5
+                } else {
+                    (0.5 + 0.5 * ((k as f64 + 1.0) * 1.618 * sample as f64).sin()).clamp(0.0, 1.0)
+                };
+                if sample == 0 && lo <= 0.0 && hi >= 0.0 { 0.0 } else { lo + t * (hi - lo) }
+            })
+            .collect();
+        let values = sm.g.eval(&flat, |input| q[input.index as usize]);
+        let eig = SymmetricEigen::new(DMatrix::from_row_slice(n, n, &values));
+        let (imin, &min) = eig
+            .eigenvalues
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .expect("n > 0");
+        let max = eig.eigenvalues.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
+        if !(min > 1e-12 * max) {
+            let v = eig.eigenvectors.column(imin);
+            let vmax = v.amax();
+            let coordinates = (0..n).filter(|&k| v[k].abs() >= 0.3 * vmax).collect();
+            return Err(Indefinite { q, eigenvalues: (min, max), coordinates });
+        }
+    }
+    Ok(())
 }

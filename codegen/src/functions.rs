@@ -275,7 +275,7 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
         .map(|(&t, &b)| l.sm.g.sub(t, b))
         .collect();
     let m = l.mass_matrix();
-    forward_dynamics::solve_mass_matrix(&mut l.sm, &m, &rhs).map_err(|_| {
+    let x = forward_dynamics::solve_mass_matrix(&mut l.sm, &m, &rhs).map_err(|_| {
         let model = l.sm.model;
         GenerateError::new(
             &model.source,
@@ -286,7 +286,30 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
                 crate::generate::massless_phrase(model)
             ),
         )
-    })
+    })?;
+    forward_dynamics::check_positive_definite(&l.sm, &m).map_err(|bad| {
+        let model = l.sm.model;
+        let names: Vec<String> = model
+            .independent_joints()
+            .enumerate()
+            .filter(|(k, _)| bad.coordinates.contains(k))
+            .map(|(_, j)| format!("\"{}\"", j.name.escape_debug()))
+            .collect();
+        let q: Vec<String> = bad.q.iter().map(|x| format!("{x:.3}")).collect();
+        GenerateError::new(
+            &model.source,
+            "robot",
+            GenerateErrorKind::SingularMassMatrix,
+            format!(
+                "the mass matrix is not positive definite at q = [{}] (eigenvalues from {:.3e} to {:.3e}; joints {} carry the deficient direction), so forward dynamics cannot be generated; fix the links' <inertial> elements or generate kinematics only (--kinematics-only)",
+                q.join(", "),
+                bad.eigenvalues.0,
+                bad.eigenvalues.1,
+                names.join(", ")
+            ),
+        )
+    })?;
+    Ok(x)
 }
 
 /// The state of one lowering: the graph, the options the builders need, and

@@ -27,7 +27,7 @@ pub const HARD_MAX_DOF: usize = u16::MAX as usize;
 /// What to generate and how.
 #[derive(Clone, Debug)]
 pub struct Options {
-    /// Tip links; empty means the model's single leaf.
+    /// Tip links; `"all"` stands for every leaf; empty means the model's single leaf.
     pub tips: Vec<String>,
     /// Gravity in the base frame, m/s².
     pub gravity: [f64; 3],
@@ -50,6 +50,10 @@ pub struct Options {
     pub skip: Vec<Function>,
     /// How the Coriolis matrix is formed (the same matrix either way).
     pub coriolis: CoriolisForm,
+    /// Refuse a model that loaded with warnings ([`Model::warnings`]: a
+    /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
+    /// generating from the values as given.
+    pub strict: bool,
 }
 
 /// How `coriolis_matrix` is built; both give the Christoffel-consistent `C`.
@@ -76,6 +80,7 @@ impl Default for Options {
             fast_trig: true,
             skip: Vec::new(),
             coriolis: CoriolisForm::default(),
+            strict: false,
         }
     }
 }
@@ -89,6 +94,8 @@ pub struct Generated {
     pub functions: Vec<FnStats>,
     /// Degrees of freedom.
     pub dof: usize,
+    /// The tip links the kinematics were generated for, first is the default.
+    pub tips: Vec<String>,
 }
 
 const KEYWORDS: &[&str] = &[
@@ -232,6 +239,13 @@ impl Lowered<'_> {
 /// Refuses what the generator cannot serve: no moving joints, more than
 /// [`Options::max_dof`], non-finite gravity.
 fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
+    if opts.strict
+        && let Some(w) = model.warnings().first()
+    {
+        let mut e = GenerateError::from(symdyn_model::ModelError::from(w.clone()));
+        e.problem = format!("{} (refused: strict)", e.problem.trim_end_matches("; used as given"));
+        return Err(e);
+    }
     let n = model.dof();
     if n == 0 {
         return Err(GenerateError::new(
@@ -266,17 +280,29 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
     Ok(())
 }
 
-/// The tip frames `opts` names (duplicates dropped), or the single leaf.
+/// The tip frames `opts` names (`all` for every leaf; duplicates dropped),
+/// or the single leaf.
 fn tips(model: &Model, opts: &Options) -> Result<Vec<symdyn_model::LinkFrame>, GenerateError> {
     if opts.tips.is_empty() {
         return Ok(vec![model.tip(None)?.clone()]);
     }
+    let mut names: Vec<&str> = Vec::new();
+    for t in &opts.tips {
+        if t == "all" && model.link("all").is_err() {
+            names.extend(model.tip_candidates());
+        } else {
+            names.push(t);
+        }
+    }
     let mut seen = HashSet::new();
     let mut v = Vec::new();
-    for t in &opts.tips {
-        if seen.insert(t.as_str()) {
+    for t in names {
+        if seen.insert(t) {
             v.push(model.tip(Some(t))?.clone());
         }
+    }
+    if v.is_empty() {
+        return Ok(vec![model.tip(None)?.clone()]);
     }
     Ok(v)
 }
@@ -446,6 +472,7 @@ pub fn generate_with(
         source,
         functions: stats,
         dof: model.dof(),
+        tips: tips.iter().map(|t| t.link.clone()).collect(),
     })
 }
 
@@ -467,19 +494,18 @@ fn f64_array(values: impl Iterator<Item = f64>) -> TokenStream {
 fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
     let n = Literal::usize_unsuffixed(model.dof());
     let names: Vec<Literal> = model
-        .joints
-        .iter()
+        .independent_joints()
         .map(|j| Literal::string(&j.name))
         .collect();
     let kinds: Vec<Literal> = model
-        .joints
-        .iter()
+        .independent_joints()
         .map(|j| Literal::string(j.kind.as_str()))
         .collect();
-    let q_min = f64_array(model.joints.iter().map(|j| j.lower));
-    let q_max = f64_array(model.joints.iter().map(|j| j.upper));
-    let vel = f64_array(model.joints.iter().map(|j| j.velocity_limit));
-    let eff = f64_array(model.joints.iter().map(|j| j.effort_limit));
+    let q_min = f64_array(model.independent_joints().map(|j| j.lower));
+    let q_max = f64_array(model.independent_joints().map(|j| j.upper));
+    let vel = f64_array(model.independent_joints().map(|j| j.velocity_limit));
+    let eff = f64_array(model.independent_joints().map(|j| j.effort_limit));
+    let mimic = mimic_table(model);
     let grav = f64_array(gravity.iter().copied());
     let robot = Literal::string(&model.name);
     let tip_lits: Vec<Literal> = tips.iter().map(|t| Literal::string(t)).collect();
@@ -511,6 +537,34 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
         pub const GRAVITY: [f64; 3] = #grav;
         /// Tip links: `fk`/`jacobian` are for the first.
         pub const TIP_LINKS: [&str; #ntips] = [#(#tip_lits),*];
+        #mimic
+    }
+}
+
+/// `MIMIC`, for models with mimic joints: which joints follow which.
+fn mimic_table(model: &Model) -> TokenStream {
+    let rows: Vec<TokenStream> = model
+        .mimic_joints()
+        .filter_map(|j| {
+            let m = j.mimic.as_ref()?;
+            let name = Literal::string(&j.name);
+            let source = Literal::string(&model.joints[m.joint].name);
+            let (a, b) = (f64_lit(m.multiplier), f64_lit(m.offset));
+            Some(quote!((#name, #source, #a, #b)))
+        })
+        .collect();
+    if rows.is_empty() {
+        return TokenStream::new();
+    }
+    let n = Literal::usize_unsuffixed(rows.len());
+    quote! {
+        /// Mimic joints, which have no coordinate of their own:
+        /// `(joint, source joint, multiplier, offset)` with
+        /// `q_joint = multiplier · q_source + offset`. The dynamics are those of
+        /// the independent joints (`M_r = Sᵀ M S`, `τ_r = Sᵀ τ`): a mimic joint's
+        /// torque reaches its source's entry of `τ` times the multiplier.
+        #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+        pub const MIMIC: [(&str, &str, f64, f64); #n] = [#(#rows),*];
     }
 }
 
@@ -551,12 +605,22 @@ fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
     }
     h.push_str(&format!("// Joints ({}):\n", model.dof()));
     for j in &model.joints {
-        h.push_str(&format!(
-            "//   q[{}] {} ({})\n",
-            j.idx_q,
-            comment_safe(&j.name),
-            j.kind.as_str()
-        ));
+        match &j.mimic {
+            None => h.push_str(&format!(
+                "//   q[{}] {} ({})\n",
+                j.idx_q,
+                comment_safe(&j.name),
+                j.kind.as_str()
+            )),
+            Some(m) => h.push_str(&format!(
+                "//   mimic {} ({}) = {} * q[{}] + {}\n",
+                comment_safe(&j.name),
+                j.kind.as_str(),
+                m.multiplier,
+                m.idx_q,
+                m.offset
+            )),
+        }
     }
     h.push_str("// Conventions: SI units, radians; poses base -> tip, row-major; Jacobian rows vx vy vz wx wy wz.\n\n");
     h

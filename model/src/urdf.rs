@@ -124,19 +124,15 @@ impl<'t> LineCounter<'t> {
     }
 }
 
-/// The numeric attributes urdf-rs reads from the element at `path`
+/// The numeric attributes symdyn reads from the element at `path`
 /// (element names from `<robot>` down), with how many numbers each holds.
+/// Visual and collision geometry and materials are not read (see [`kept`]),
+/// so their numbers are not checked.
 fn numeric_attributes(path: &[String]) -> &'static [(&'static str, usize)] {
     const ORIGIN: &[(&str, usize)] = &[("xyz", 3), ("rpy", 3), ("quat_xyzw", 4)];
     let p: Vec<&str> = path.iter().map(String::as_str).collect();
     match p.as_slice() {
-        ["robot", "joint", "origin"]
-        | [
-            "robot",
-            "link",
-            "inertial" | "visual" | "collision",
-            "origin",
-        ] => ORIGIN,
+        ["robot", "joint", "origin"] | ["robot", "link", "inertial", "origin"] => ORIGIN,
         ["robot", "link", "inertial", "mass"] => &[("value", 1)],
         ["robot", "link", "inertial", "inertia"] => &[
             ("ixx", 1),
@@ -146,16 +142,6 @@ fn numeric_attributes(path: &[String]) -> &'static [(&'static str, usize)] {
             ("iyz", 1),
             ("izz", 1),
         ],
-        ["robot", "link", "visual" | "collision", "geometry", shape] => match *shape {
-            "box" => &[("size", 3)],
-            "cylinder" | "capsule" => &[("radius", 1), ("length", 1)],
-            "sphere" => &[("radius", 1)],
-            "mesh" => &[("scale", 3)],
-            _ => &[],
-        },
-        ["robot", "material", "color"] | ["robot", "link", "visual", "material", "color"] => {
-            &[("rgba", 4)]
-        }
         ["robot", "joint", "axis"] => &[("xyz", 3)],
         ["robot", "joint", "limit"] => &[
             ("lower", 1),
@@ -186,7 +172,6 @@ fn single_children(path: &[String]) -> &'static [&'static str] {
     match p.as_slice() {
         ["robot", "link"] => &["inertial"],
         ["robot", "link", "inertial"] => &["origin", "mass", "inertia"],
-        ["robot", "link", "visual" | "collision"] => &["origin", "geometry"],
         ["robot", "joint"] => &[
             "origin",
             "parent",
@@ -642,6 +627,80 @@ fn close_element(
     Ok(())
 }
 
+/// The elements of a URDF that symdyn reads; everything else (visual and
+/// collision geometry, materials, `<gazebo>`, `<transmission>`,
+/// `<ros2_control>`, namespaced extensions) is left out before urdf-rs parses.
+fn kept(path: &[&str]) -> bool {
+    match path {
+        ["robot"] | ["robot", "link" | "joint"] => true,
+        ["robot", "link", "inertial"] => true,
+        ["robot", "link", "inertial", "origin" | "mass" | "inertia"] => true,
+        [
+            "robot",
+            "joint",
+            "parent" | "child" | "origin" | "axis" | "limit" | "mimic" | "dynamics"
+            | "calibration" | "safety_controller",
+        ] => true,
+        _ => false,
+    }
+}
+
+/// `text` with every element that [`kept`] refuses blanked out (its bytes
+/// replaced by spaces, newlines kept, so line numbers stay those of the file).
+/// The pre-check has accepted the XML; should reading fail anyway, the text
+/// is returned unchanged and urdf-rs reports the problem.
+fn kinematic_text(text: &str) -> String {
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut path: Vec<String> = Vec::new();
+    let mut cut: Vec<(usize, usize)> = Vec::new();
+    loop {
+        let start = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
+        let event = match reader.read_event() {
+            Ok(e) => e,
+            Err(_) => return text.to_string(),
+        };
+        match event {
+            Event::Start(e) => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                path.push(name);
+                let p: Vec<&str> = path.iter().map(String::as_str).collect();
+                if !kept(&p) {
+                    if reader.read_to_end(e.name()).is_err() {
+                        return text.to_string();
+                    }
+                    let end = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
+                    cut.push((start, end));
+                    path.pop();
+                }
+            }
+            Event::Empty(e) => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                path.push(name);
+                let p: Vec<&str> = path.iter().map(String::as_str).collect();
+                if !kept(&p) {
+                    let end = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
+                    cut.push((start, end));
+                }
+                path.pop();
+            }
+            Event::End(_) => {
+                path.pop();
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    let mut bytes = text.as_bytes().to_vec();
+    for (a, b) in cut {
+        for byte in bytes.iter_mut().take(b.min(text.len())).skip(a) {
+            if *byte != b'\n' {
+                *byte = b' ';
+            }
+        }
+    }
+    String::from_utf8(bytes).unwrap_or_else(|_| text.to_string())
+}
+
 /// Parses, validates and flattens a URDF document.
 pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError> {
     let err =
@@ -654,7 +713,10 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
     let lines = precheck(text).map_err(|p| err(p.element, p.kind, p.problem))?;
     let joint_el = |name: &str| lines.joint_el(name);
     let link_el = |name: &str| lines.link_el(name);
-    let robot = urdf_rs::read_from_string(text).map_err(|e| {
+    // urdf-rs is given only what symdyn reads: a mesh without a filename or a
+    // simulator's extension must not stop a robot from loading.
+    let kinematic = kinematic_text(text);
+    let robot = urdf_rs::read_from_string(&kinematic).map_err(|e| {
         let msg = first_line(&e.to_string());
         let msg = msg.strip_prefix("custom: ").unwrap_or(&msg).to_string();
         err(
@@ -1237,11 +1299,36 @@ mod tests {
         assert!(numbers(FULL).len() > 50);
     }
 
-    /// Every number urdf-rs reads is checked: NaN, an infinity, an
-    /// overflowing literal and a word in its place are each refused.
+    /// True when byte `at` of `text` lies inside a visual, collision or
+    /// top-level material element: geometry symdyn does not read.
+    fn in_geometry(text: &str, at: usize) -> bool {
+        let before = &text[..at];
+        ["visual", "collision", "material"].iter().any(|tag| {
+            let open = before.rfind(&format!("<{tag}"));
+            let close = before.rfind(&format!("</{tag}>"));
+            open.is_some() && open > close
+        })
+    }
+
+    /// Every number symdyn reads is checked: NaN, an infinity, an
+    /// overflowing literal and a word in its place are each refused. Numbers
+    /// of visual and collision geometry and materials are not read, so the
+    /// same corruptions there load.
     #[test]
     fn every_number_is_validated() {
+        let mut tolerated = 0;
         for (s, e) in numbers(FULL) {
+            if in_geometry(FULL, s) {
+                for bad in ["NaN", "-inf", "1e999", "zero"] {
+                    let text = format!("{}{bad}{}", &FULL[..s], &FULL[e..]);
+                    let m = build_model(&text, "full.urdf").unwrap_or_else(|err| {
+                        panic!("{bad} for {} in geometry refused: {err}", &FULL[s..e])
+                    });
+                    assert_eq!(m.dof(), 1);
+                }
+                tolerated += 1;
+                continue;
+            }
             for (bad, kind) in [
                 ("NaN", K::NonFinite),
                 ("-inf", K::NonFinite),
@@ -1259,6 +1346,29 @@ mod tests {
                 );
             }
         }
+        assert!(tolerated >= 10, "the document has geometry numbers ({tolerated})");
+    }
+
+    /// A mesh without a filename, a simulator's tags and namespaced
+    /// extensions do not stop a robot from loading; line numbers stay right.
+    #[test]
+    fn geometry_and_extensions_are_not_read() {
+        let text = FULL
+            .replace(r#"<mesh filename="m.stl" scale="0.17 0.18 0.19"/>"#, r#"<mesh scale="1 1 1"/>"#)
+            .replace(
+                "</robot>",
+                "<gazebo reference=\"l1\"><mu1>0.2</mu1></gazebo>\n<transmission name=\"t\"><type>x</type></transmission>\n<xacro:property name=\"p\" value=\"1\"/>\n<ros2_control name=\"s\"><hardware/></ros2_control>\n</robot>",
+            );
+        let m = build_model(&text, "full.urdf").unwrap();
+        assert_eq!(m.dof(), 1);
+        assert_eq!(
+            kinematic_text(&text).lines().count(),
+            text.lines().count(),
+            "blanking keeps line numbers"
+        );
+        let broken = text.replace(r#"<axis xyz="0.38 0.39 0.41"/>"#, r#"<axis xyz="0.38 junk 0.41"/>"#);
+        let err = build_model(&broken, "full.urdf").unwrap_err();
+        assert_eq!(err.kind, K::Parse, "{err}");
     }
 
     #[test]
@@ -1285,13 +1395,40 @@ mod tests {
     #[test]
     fn huge_but_finite_inertia_is_judged_not_waved_through() {
         // Entries near 1e200: squares overflow, and NaN eigenvalues would pass `<` tests.
-        let bad = FULL.replace(r#"ixx="0.28""#, r#"ixx="-1e200""#);
-        let err = build_model(&bad, "f.urdf").unwrap_err();
+        let bad = FULL.replace(r#"ixx="-1e200""#, r#"ixx="-1e200""#).replace(r#"ixx="0.28""#, r#"ixx="-1e200""#);
+        let model = build_model(&bad, "f.urdf").unwrap();
+        let w = &model.warnings()[0];
+        assert_eq!(w.kind, K::InvalidInertia, "{w}");
+        assert!(w.problem.contains("not positive semi-definite"), "{w}");
+        let err = model.refuse_warnings().unwrap_err();
         assert_eq!(err.kind, K::InvalidInertia, "{err}");
         let good = FULL
             .replace(r#"ixx="0.28""#, r#"ixx="1e200""#)
             .replace(r#"iyy="0.29""#, r#"iyy="1e200""#)
             .replace(r#"izz="0.31""#, r#"izz="1e200""#);
-        build_model(&good, "f.urdf").unwrap();
+        assert!(build_model(&good, "f.urdf").unwrap().warnings().is_empty());
+    }
+
+    /// Rounding noise is not even a warning; a placeholder and a
+    /// hand-typed mount are warned about, once per link, with the numbers.
+    #[test]
+    fn inertia_flaws_warn_relative_to_the_largest_moment() {
+        let with = |ixx: &str, iyy: &str, izz: &str| {
+            let t = FULL
+                .replace(r#"ixx="0.28""#, &format!(r#"ixx="{ixx}""#))
+                .replace(r#"iyy="0.29""#, &format!(r#"iyy="{iyy}""#))
+                .replace(r#"izz="0.31""#, &format!(r#"izz="{izz}""#))
+                .replace(r#"ixy="0.001" ixz="0.002""#, r#"ixy="0" ixz="0""#)
+                .replace(r#"iyz="0.003""#, r#"iyz="0""#);
+            build_model(&t, "f.urdf").unwrap().warnings().to_vec()
+        };
+        assert!(with("-2.2e-22", "3e-6", "3e-6").is_empty(), "rounding noise");
+        let placeholder = with("-2.2e-22", "0", "3e-6");
+        assert_eq!(placeholder.len(), 1);
+        assert!(placeholder[0].problem.contains("triangle inequality"), "{}", placeholder[0]);
+        let mount = with("1.0e-3", "1.0e-3", "1.0e-2");
+        assert_eq!(mount.len(), 1);
+        assert!(mount[0].to_string().starts_with("f.urdf: link \"l1\""), "{}", mount[0]);
+        assert!(with("-3.5e-8", "1e-4", "1e-4")[0].problem.contains("not positive semi-definite"));
     }
 }

@@ -23,6 +23,23 @@ pub struct GenericRobot<const N: usize> {
 impl<const N: usize> GenericRobot<N> {
     /// Wraps `model` with the tip link `tip` (or the single leaf when `None`).
     pub fn new(model: Model, tip: Option<&str>) -> Result<Self, ModelError> {
+        // The generic algorithms walk one coordinate per body; mimic joints
+        // (no coordinate of their own) are for the generated code.
+        let mimics: Vec<String> = model
+            .mimic_joints()
+            .map(|j| format!("\"{}\"", j.name.escape_debug()))
+            .collect();
+        if !mimics.is_empty() {
+            return Err(ModelError::new(
+                &model.source,
+                "robot",
+                ModelErrorKind::Mimic,
+                format!(
+                    "has mimic joints ({}); the generic runtime models independent joints only: generate code for the robot (its dynamics are those of the independent joints), or use Model::without_mimics with Model::mimic_map",
+                    mimics.join(", ")
+                ),
+            ));
+        }
         if model.dof() != N {
             return Err(ModelError::new(
                 &model.source,

@@ -15,9 +15,14 @@ pub struct GenerateArgs {
     /// A bundled robot instead of a file.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
-    /// Tip (end-effector) link; repeat for several tips. Default: the single leaf.
-    #[arg(long = "tip", value_name = "LINK")]
+    /// Tip (end-effector) link; repeat or comma-separate for several, `all`
+    /// for every leaf. Default: the single leaf.
+    #[arg(long = "tip", value_name = "LINK", value_delimiter = ',')]
     tips: Vec<String>,
+    /// Refuse a URDF that loads only with warnings (non-physical inertias,
+    /// a mimic in a fixed joint) instead of generating from it as given.
+    #[arg(long)]
+    strict: bool,
     /// Name recorded for the module (used in the header).
     #[arg(long)]
     name: Option<String>,
@@ -58,6 +63,7 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
         max_statements: a.max_statements.max(1),
         skip: a.skip,
         coriolis: a.coriolis.into(),
+        strict: a.strict,
         ..Options::default()
     };
     if let Some(g) = a.gravity {

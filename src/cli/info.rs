@@ -15,9 +15,13 @@ pub struct InfoArgs {
     /// A bundled robot instead of a file.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
-    /// Tip link(s) for the kinematics counts. Default: the single leaf.
-    #[arg(long = "tip", value_name = "LINK")]
+    /// Tip link(s) for the kinematics counts; repeat or comma-separate, `all`
+    /// for every leaf. Default: every leaf.
+    #[arg(long = "tip", value_name = "LINK", value_delimiter = ',')]
     tips: Vec<String>,
+    /// Refuse a URDF that loads only with warnings.
+    #[arg(long)]
+    strict: bool,
     /// Functions not to generate, comma-separated (e.g. `christoffel,coriolis_matrix`).
     #[arg(long, value_delimiter = ',', value_name = "FUNCTION")]
     skip: Vec<Function>,
@@ -45,7 +49,7 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
     writeln!(o, "robot      {} ({})", model.name, model.source)?;
     writeln!(o, "root link  {}", model.root_link)?;
     writeln!(o, "DoF        {}", model.dof())?;
-    writeln!(o, "tips       {}", model.tip_candidates().join(", "))?;
+    writeln!(o, "leaves     {}", model.tip_candidates().join(", "))?;
     let total: f64 = model.joints.iter().map(|j| j.inertia.mass).sum();
     writeln!(o, "moving mass {total:.4} kg")?;
     writeln!(o)?;
@@ -54,12 +58,16 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
         "{:>3}  {:<24} {:<10} {:>26}  {:>9} {:>9}  {:>9}",
         "#", "joint", "type", "axis", "lower", "upper", "mass/kg"
     )?;
-    for (i, j) in model.joints.iter().enumerate() {
+    for j in &model.joints {
         let axis = format!("[{:.3}, {:.3}, {:.3}]", j.axis[0], j.axis[1], j.axis[2]);
+        let index = match &j.mimic {
+            Some(_) => "-".to_string(),
+            None => j.idx_v.to_string(),
+        };
         writeln!(
             o,
             "{:>3}  {:<24} {:<10} {:>26}  {:>9} {:>9}  {:>9.4}",
-            i,
+            index,
             j.name,
             j.kind.as_str(),
             axis,
@@ -68,15 +76,28 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
             j.inertia.mass
         )?;
     }
+    for j in model.mimic_joints() {
+        if let Some(m) = &j.mimic {
+            writeln!(
+                o,
+                "     {} mimics {}: q = {} * q_{} + {}",
+                j.name, model.joints[m.joint].name, m.multiplier, model.joints[m.joint].name, m.offset
+            )?;
+        }
+    }
+    // Without --tip, every leaf: `info` describes the robot, it needs no choice.
+    let tips = if a.tips.is_empty() { vec!["all".to_string()] } else { a.tips };
     let opts = Options {
-        tips: a.tips,
+        tips,
         skip: a.skip,
         coriolis: a.coriolis.into(),
+        strict: a.strict,
         ..Options::default()
     };
     let started = std::time::Instant::now();
     let generated = generate(&model, &opts)?;
     writeln!(o)?;
+    writeln!(o, "tips       {}", generated.tips.join(", "))?;
     writeln!(
         o,
         "generated functions (operation counts after sharing; generated in {:.2} s, {} lines):",

@@ -57,8 +57,17 @@ impl From<CoriolisArg> for symdyn::codegen::CoriolisForm {
 /// An error for the user: printed as `error: …`, exit status 1.
 pub type CliError = Box<dyn std::error::Error>;
 
-/// Loads the bundled robot `name` or the URDF at `path`.
+/// Loads the bundled robot `name` or the URDF at `path`, printing what the
+/// loader tolerated as `warning: FILE: ELEMENT: PROBLEM` lines on stderr.
 pub fn load_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Model, CliError> {
+    let model = read_model(robot, path)?;
+    for w in model.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(model)
+}
+
+fn read_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Model, CliError> {
     match (robot, path) {
         (Some(name), None) => {
             let (file, text) = symdyn::generated::bundled_urdf(name).ok_or_else(|| {
