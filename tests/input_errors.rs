@@ -125,9 +125,7 @@ corpus_case! {
     negative_velocity: "negative_velocity.urdf", "joint \"j2\" <limit>", "velocity is -2; it must be ≥ 0";
     limits_reversed: "limits_reversed.urdf", "joint \"j1\" <limit>", "lower 1.5 is above upper -1.5";
     negative_mass: "negative_mass.urdf", "link \"l2\"", "mass cannot be negative";
-    inertia_not_psd: "inertia_not_psd.urdf", "link \"l1\"", "not positive semi-definite";
-    inertia_triangle: "inertia_triangle.urdf", "link \"l2\"", "triangle inequality";
-    mimic: "mimic.urdf", "joint \"j2\"", "mimic joints are not supported";
+    mimic_cycle: "mimic_cycle.urdf", "joint \"j1\"", "follow each other in a cycle";
     duplicate_link: "duplicate_link.urdf", "link \"l1\" (line 33)", "is defined twice (first at line 5)";
     duplicate_joint: "duplicate_joint.urdf", "joint \"j1\" (line 40)", "is defined twice (first at line 19)";
     two_origins: "two_origins.urdf", "joint \"j2\"", "second <origin> (the first is at line 29)";
@@ -364,9 +362,7 @@ fn error_kinds() {
         ("negative_velocity.urdf", G::Model(K::InvalidLimits)),
         ("limits_reversed.urdf", G::Model(K::InvalidLimits)),
         ("negative_mass.urdf", G::Model(K::InvalidInertia)),
-        ("inertia_not_psd.urdf", G::Model(K::InvalidInertia)),
-        ("inertia_triangle.urdf", G::Model(K::InvalidInertia)),
-        ("mimic.urdf", G::Model(K::Mimic)),
+        ("mimic_cycle.urdf", G::Model(K::Mimic)),
         ("duplicate_link.urdf", G::Model(K::DuplicateName)),
         ("duplicate_joint.urdf", G::Model(K::DuplicateName)),
         ("two_origins.urdf", G::Model(K::Parse)),
@@ -387,7 +383,12 @@ fn error_kinds() {
     let listed: Vec<&str> = cases.iter().map(|c| c.0).collect();
     for entry in std::fs::read_dir(corpus("")).unwrap() {
         let name = entry.unwrap().file_name().to_string_lossy().into_owned();
-        if name != "tip_target.urdf" && name != "huge_axis.urdf" {
+        // Non-physical inertias load with a warning; `strict_refuses_…` covers them.
+        let strict_only = ["inertia_not_psd.urdf", "inertia_triangle.urdf"];
+        if name != "tip_target.urdf"
+            && name != "huge_axis.urdf"
+            && !strict_only.contains(&name.as_str())
+        {
             assert!(
                 listed.contains(&name.as_str()),
                 "{name} has no expected kind"
@@ -409,6 +410,47 @@ fn error_kinds() {
         generate(&big, &Options::default()).unwrap_err().kind,
         G::TooLarge
     );
+}
+
+/// A non-physical inertia is a warning by default and an error with
+/// `--strict` (CLI) or `Options::strict` (library), with the same message.
+#[test]
+fn strict_refuses_non_physical_inertias_that_otherwise_warn() {
+    for (name, link, phrase) in [
+        (
+            "inertia_not_psd.urdf",
+            "link \"l1\"",
+            "not positive semi-definite",
+        ),
+        (
+            "inertia_triangle.urdf",
+            "link \"l2\"",
+            "triangle inequality",
+        ),
+    ] {
+        let file = corpus(name);
+        let file = file.to_str().unwrap();
+        for cmd in ["info", "generate"] {
+            check_refused(&[cmd, "--strict", file], file, link, phrase);
+            let out = symdyn(&[cmd, file]);
+            assert!(out.status.success(), "{cmd} {name} without --strict");
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            let warning = format!("warning: {file}: {link}");
+            assert!(
+                stderr.starts_with(&warning) && stderr.contains(phrase),
+                "{stderr}"
+            );
+            assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        }
+        let model = Model::from_urdf_file(corpus(name)).unwrap();
+        assert_eq!(model.warnings()[0].kind, K::InvalidInertia);
+        let strict = Options {
+            strict: true,
+            ..Options::default()
+        };
+        let err = generate(&model, &strict).unwrap_err();
+        assert_eq!(err.kind, G::Model(K::InvalidInertia), "{err}");
+    }
 }
 
 /// Messages stay on one line even when names carry newlines.

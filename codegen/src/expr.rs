@@ -241,7 +241,10 @@ impl Graph {
         }
         match self.angle(id) {
             Some(a) => self.intern(Node::Sin(a)),
-            None => panic!("sin of a node that is not a scaled input: {:?}", self.node(id)),
+            None => panic!(
+                "sin of a node that is not a scaled input: {:?}",
+                self.node(id)
+            ),
         }
     }
 
@@ -255,7 +258,10 @@ impl Graph {
         }
         match self.angle(id) {
             Some(a) => self.intern(Node::Cos(a)),
-            None => panic!("cos of a node that is not a scaled input: {:?}", self.node(id)),
+            None => panic!(
+                "cos of a node that is not a scaled input: {:?}",
+                self.node(id)
+            ),
         }
     }
 

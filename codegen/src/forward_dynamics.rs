@@ -117,7 +117,11 @@ pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indef
         .model
         .independent_joints()
         .map(|j| {
-            let bound = if j.kind.is_rotational() { core::f64::consts::PI } else { 0.5 };
+            let bound = if j.kind.is_rotational() {
+                core::f64::consts::PI
+            } else {
+                0.5
+            };
             (j.lower.max(-bound), j.upper.min(bound))
         })
         .collect();
@@ -132,10 +136,18 @@ pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indef
                 } else {
                     (0.5 + 0.5 * ((k as f64 + 1.0) * 1.618 * sample as f64).sin()).clamp(0.0, 1.0)
                 };
-                if sample == 0 && lo <= 0.0 && hi >= 0.0 { 0.0 } else { lo + t * (hi - lo) }
+                if sample == 0 && lo <= 0.0 && hi >= 0.0 {
+                    0.0
+                } else {
+                    lo + t * (hi - lo)
+                }
             })
             .collect();
         let values = sm.g.eval(&flat, |input| q[input.index as usize]);
+        if !values.iter().all(|x| x.is_finite()) {
+            // Overflowing constants: refused with their own message before emission.
+            return Ok(());
+        }
         let eig = SymmetricEigen::new(DMatrix::from_row_slice(n, n, &values));
         let (imin, &min) = eig
             .eigenvalues
@@ -148,7 +160,11 @@ pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indef
             let v = eig.eigenvectors.column(imin);
             let vmax = v.amax();
             let coordinates = (0..n).filter(|&k| v[k].abs() >= 0.3 * vmax).collect();
-            return Err(Indefinite { q, eigenvalues: (min, max), coordinates });
+            return Err(Indefinite {
+                q,
+                eigenvalues: (min, max),
+                coordinates,
+            });
         }
     }
     Ok(())

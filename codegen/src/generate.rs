@@ -243,7 +243,10 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
         && let Some(w) = model.warnings().first()
     {
         let mut e = GenerateError::from(symdyn_model::ModelError::from(w.clone()));
-        e.problem = format!("{} (refused: strict)", e.problem.trim_end_matches("; used as given"));
+        e.problem = format!(
+            "{} (refused: strict)",
+            e.problem.trim_end_matches("; used as given")
+        );
         return Err(e);
     }
     let n = model.dof();

@@ -118,12 +118,20 @@ pub struct Joint {
 impl Joint {
     /// Number of configuration coordinates of its own (0 for a mimic joint).
     pub fn nq(&self) -> usize {
-        if self.mimic.is_some() { 0 } else { self.kind.nq() }
+        if self.mimic.is_some() {
+            0
+        } else {
+            self.kind.nq()
+        }
     }
 
     /// Number of velocity coordinates of its own (0 for a mimic joint).
     pub fn nv(&self) -> usize {
-        if self.mimic.is_some() { 0 } else { self.kind.nv() }
+        if self.mimic.is_some() {
+            0
+        } else {
+            self.kind.nv()
+        }
     }
 
     /// The joint's position in configuration `q`: its own coordinate, or

@@ -277,7 +277,7 @@ fn random_inertial<R: Rng + ?Sized>(rng: &mut R, (lo, hi): (f64, f64)) -> String
     )
 }
 
-/// Calls a const-generic function with `N` equal to a run-time DoF in `1..=10`:
+/// Calls a const-generic function with `N` equal to a run-time DoF in `1..=16`:
 /// `dispatch_dof!(model.dof(), check::<N>(&model, &mut rng))` becomes a
 /// `match` over `N`. Any other DoF panics, naming it.
 #[macro_export]
@@ -294,7 +294,13 @@ macro_rules! dispatch_dof {
             8 => $f::<8>($($arg),*),
             9 => $f::<9>($($arg),*),
             10 => $f::<10>($($arg),*),
-            n => panic!("dispatch_dof!: DoF {n} is outside 1..=10"),
+            11 => $f::<11>($($arg),*),
+            12 => $f::<12>($($arg),*),
+            13 => $f::<13>($($arg),*),
+            14 => $f::<14>($($arg),*),
+            15 => $f::<15>($($arg),*),
+            16 => $f::<16>($($arg),*),
+            n => panic!("dispatch_dof!: DoF {n} is outside 1..=16"),
         }
     };
 }

@@ -638,8 +638,8 @@ fn kept(path: &[&str]) -> bool {
         [
             "robot",
             "joint",
-            "parent" | "child" | "origin" | "axis" | "limit" | "mimic" | "dynamics"
-            | "calibration" | "safety_controller",
+            "parent" | "child" | "origin" | "axis" | "limit" | "mimic" | "dynamics" | "calibration"
+            | "safety_controller",
         ] => true,
         _ => false,
     }
@@ -838,7 +838,11 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
             } else {
                 let (a, b) = (m.multiplier.unwrap_or(1.0), m.offset.unwrap_or(0.0));
                 if !(a.is_finite() && b.is_finite()) {
-                    return Err(err(el, K::NonFinite, "<mimic> has a non-finite number".into()));
+                    return Err(err(
+                        el,
+                        K::NonFinite,
+                        "<mimic> has a non-finite number".into(),
+                    ));
                 }
                 mimics.insert(j.name.as_str(), (m.joint.as_str(), a, b));
             }
@@ -962,7 +966,8 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
         ));
     }
     check_derived(&model).map_err(|(element, problem)| err(element, K::NonFinite, problem))?;
-    coordinates(&mut model, &mimics, &robot).map_err(|(name, kind, p)| err(joint_el(&name), kind, p))?;
+    coordinates(&mut model, &mimics, &robot)
+        .map_err(|(name, kind, p)| err(joint_el(&name), kind, p))?;
     Ok(model)
 }
 
@@ -989,19 +994,31 @@ fn coordinates(
         let mut seen = vec![joint.name.as_str()];
         loop {
             if seen.contains(&source) {
-                let cycle: Vec<String> = seen.iter().map(|n| format!("\"{}\"", n.escape_debug())).collect();
+                let cycle: Vec<String> = seen
+                    .iter()
+                    .map(|n| format!("\"{}\"", n.escape_debug()))
+                    .collect();
                 return Err((
                     joint.name.clone(),
                     K::Mimic,
-                    format!("mimic joints {} follow each other in a cycle, so none has a value", cycle.join(" → ")),
+                    format!(
+                        "mimic joints {} follow each other in a cycle, so none has a value",
+                        cycle.join(" → ")
+                    ),
                 ));
             }
             let Some(&si) = index.get(source) else {
                 let fixed = robot.joints.iter().any(|j| j.name == source);
                 let problem = if fixed {
-                    format!("mimics joint \"{}\", which is fixed: it has no position to follow", source.escape_debug())
+                    format!(
+                        "mimics joint \"{}\", which is fixed: it has no position to follow",
+                        source.escape_debug()
+                    )
                 } else {
-                    format!("mimics joint \"{}\", which does not exist", source.escape_debug())
+                    format!(
+                        "mimics joint \"{}\", which does not exist",
+                        source.escape_debug()
+                    )
                 };
                 return Err((joint.name.clone(), K::Mimic, problem));
             };
@@ -1346,7 +1363,10 @@ mod tests {
                 );
             }
         }
-        assert!(tolerated >= 10, "the document has geometry numbers ({tolerated})");
+        assert!(
+            tolerated >= 10,
+            "the document has geometry numbers ({tolerated})"
+        );
     }
 
     /// A mesh without a filename, a simulator's tags and namespaced
@@ -1366,7 +1386,10 @@ mod tests {
             text.lines().count(),
             "blanking keeps line numbers"
         );
-        let broken = text.replace(r#"<axis xyz="0.38 0.39 0.41"/>"#, r#"<axis xyz="0.38 junk 0.41"/>"#);
+        let broken = text.replace(
+            r#"<axis xyz="0.38 0.39 0.41"/>"#,
+            r#"<axis xyz="0.38 junk 0.41"/>"#,
+        );
         let err = build_model(&broken, "full.urdf").unwrap_err();
         assert_eq!(err.kind, K::Parse, "{err}");
     }
@@ -1395,7 +1418,9 @@ mod tests {
     #[test]
     fn huge_but_finite_inertia_is_judged_not_waved_through() {
         // Entries near 1e200: squares overflow, and NaN eigenvalues would pass `<` tests.
-        let bad = FULL.replace(r#"ixx="-1e200""#, r#"ixx="-1e200""#).replace(r#"ixx="0.28""#, r#"ixx="-1e200""#);
+        let bad = FULL
+            .replace(r#"ixx="-1e200""#, r#"ixx="-1e200""#)
+            .replace(r#"ixx="0.28""#, r#"ixx="-1e200""#);
         let model = build_model(&bad, "f.urdf").unwrap();
         let w = &model.warnings()[0];
         assert_eq!(w.kind, K::InvalidInertia, "{w}");
@@ -1422,13 +1447,28 @@ mod tests {
                 .replace(r#"iyz="0.003""#, r#"iyz="0""#);
             build_model(&t, "f.urdf").unwrap().warnings().to_vec()
         };
-        assert!(with("-2.2e-22", "3e-6", "3e-6").is_empty(), "rounding noise");
+        assert!(
+            with("-2.2e-22", "3e-6", "3e-6").is_empty(),
+            "rounding noise"
+        );
         let placeholder = with("-2.2e-22", "0", "3e-6");
         assert_eq!(placeholder.len(), 1);
-        assert!(placeholder[0].problem.contains("triangle inequality"), "{}", placeholder[0]);
+        assert!(
+            placeholder[0].problem.contains("triangle inequality"),
+            "{}",
+            placeholder[0]
+        );
         let mount = with("1.0e-3", "1.0e-3", "1.0e-2");
         assert_eq!(mount.len(), 1);
-        assert!(mount[0].to_string().starts_with("f.urdf: link \"l1\""), "{}", mount[0]);
-        assert!(with("-3.5e-8", "1e-4", "1e-4")[0].problem.contains("not positive semi-definite"));
+        assert!(
+            mount[0].to_string().starts_with("f.urdf: link \"l1\""),
+            "{}",
+            mount[0]
+        );
+        assert!(
+            with("-3.5e-8", "1e-4", "1e-4")[0]
+                .problem
+                .contains("not positive semi-definite")
+        );
     }
 }

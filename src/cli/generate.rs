@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use symdyn::codegen::{Function, Options, generate};
 
-use super::{CliError, CoriolisArg, load_model};
+use super::{CliError, CoriolisArg, load_model_strict};
 
 #[derive(Args, Debug)]
 pub struct GenerateArgs {
@@ -52,7 +52,7 @@ pub struct GenerateArgs {
 }
 
 pub fn run(a: GenerateArgs) -> Result<(), CliError> {
-    let mut model = load_model(a.robot.as_deref(), a.urdf.as_deref())?;
+    let mut model = load_model_strict(a.robot.as_deref(), a.urdf.as_deref(), a.strict)?;
     if let Some(name) = a.name {
         model.name = name;
     }

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use symdyn::codegen::{Function, Options, generate};
 
-use super::{CliError, CoriolisArg, load_model};
+use super::{CliError, CoriolisArg, load_model_strict};
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
@@ -42,7 +42,7 @@ fn limit(x: f64) -> String {
 }
 
 pub fn run(a: InfoArgs) -> Result<(), CliError> {
-    let model = load_model(a.robot.as_deref(), a.urdf.as_deref())?;
+    let model = load_model_strict(a.robot.as_deref(), a.urdf.as_deref(), a.strict)?;
     // Write errors (a closed pipe: `symdyn info | head`) are returned, not panics.
     let stdout = std::io::stdout();
     let mut o = stdout.lock();
@@ -81,12 +81,20 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
             writeln!(
                 o,
                 "     {} mimics {}: q = {} * q_{} + {}",
-                j.name, model.joints[m.joint].name, m.multiplier, model.joints[m.joint].name, m.offset
+                j.name,
+                model.joints[m.joint].name,
+                m.multiplier,
+                model.joints[m.joint].name,
+                m.offset
             )?;
         }
     }
     // Without --tip, every leaf: `info` describes the robot, it needs no choice.
-    let tips = if a.tips.is_empty() { vec!["all".to_string()] } else { a.tips };
+    let tips = if a.tips.is_empty() {
+        vec!["all".to_string()]
+    } else {
+        a.tips
+    };
     let opts = Options {
         tips,
         skip: a.skip,

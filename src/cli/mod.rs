@@ -60,9 +60,21 @@ pub type CliError = Box<dyn std::error::Error>;
 /// Loads the bundled robot `name` or the URDF at `path`, printing what the
 /// loader tolerated as `warning: FILE: ELEMENT: PROBLEM` lines on stderr.
 pub fn load_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Model, CliError> {
+    load_model_strict(robot, path, false)
+}
+
+/// [`load_model`]; with `strict`, warnings are not printed, because the
+/// generator refuses the first of them as an error.
+pub fn load_model_strict(
+    robot: Option<&str>,
+    path: Option<&std::path::Path>,
+    strict: bool,
+) -> Result<Model, CliError> {
     let model = read_model(robot, path)?;
-    for w in model.warnings() {
-        eprintln!("warning: {w}");
+    if !strict {
+        for w in model.warnings() {
+            eprintln!("warning: {w}");
+        }
     }
     Ok(model)
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Joint j2 mimics j1; symdyn refuses rather than drop the constraint. -->
+<!-- Joints j1 and j2 mimic each other: neither has a value. -->
 <robot name="bad">
   <link name="base"/>
   <link name="l1">
@@ -22,6 +22,7 @@
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1" upper="1" effort="10" velocity="1"/>
+    <mimic joint="j2"/>
   </joint>
   <joint name="j2" type="revolute">
     <parent link="l1"/>
