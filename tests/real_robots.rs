@@ -42,7 +42,9 @@ fn all_tips() -> Options {
 
 #[test]
 fn vendor_files_load_with_exactly_the_expected_warnings() {
-    let expect: &[(&str, &[(&str, ModelErrorKind, &str)])] = &[
+    // (file, [(element, kind, phrase)]).
+    type Expected<'a> = &'a [(&'a str, ModelErrorKind, &'a str)];
+    let expect: &[(&str, Expected)] = &[
         (
             "cad_export_arm",
             &[

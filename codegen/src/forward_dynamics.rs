@@ -156,7 +156,8 @@ pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indef
             .min_by(|a, b| a.1.total_cmp(b.1))
             .expect("n > 0");
         let max = eig.eigenvalues.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
-        if !(min > 1e-12 * max) {
+        // Values are finite here, so this also catches a NaN-free zero.
+        if min <= 1e-12 * max {
             let v = eig.eigenvectors.column(imin);
             let vmax = v.amax();
             let coordinates = (0..n).filter(|&k| v[k].abs() >= 0.3 * vmax).collect();

@@ -631,18 +631,26 @@ fn close_element(
 /// collision geometry, materials, `<gazebo>`, `<transmission>`,
 /// `<ros2_control>`, namespaced extensions) is left out before urdf-rs parses.
 fn kept(path: &[&str]) -> bool {
-    match path {
-        ["robot"] | ["robot", "link" | "joint"] => true,
-        ["robot", "link", "inertial"] => true,
-        ["robot", "link", "inertial", "origin" | "mass" | "inertia"] => true,
-        [
-            "robot",
-            "joint",
-            "parent" | "child" | "origin" | "axis" | "limit" | "mimic" | "dynamics" | "calibration"
-            | "safety_controller",
-        ] => true,
-        _ => false,
-    }
+    matches!(
+        path,
+        ["robot"]
+            | ["robot", "link" | "joint"]
+            | ["robot", "link", "inertial"]
+            | ["robot", "link", "inertial", "origin" | "mass" | "inertia"]
+            | [
+                "robot",
+                "joint",
+                "parent"
+                    | "child"
+                    | "origin"
+                    | "axis"
+                    | "limit"
+                    | "mimic"
+                    | "dynamics"
+                    | "calibration"
+                    | "safety_controller",
+            ]
+    )
 }
 
 /// `text` with every element that [`kept`] refuses blanked out (its bytes
@@ -1418,9 +1426,7 @@ mod tests {
     #[test]
     fn huge_but_finite_inertia_is_judged_not_waved_through() {
         // Entries near 1e200: squares overflow, and NaN eigenvalues would pass `<` tests.
-        let bad = FULL
-            .replace(r#"ixx="-1e200""#, r#"ixx="-1e200""#)
-            .replace(r#"ixx="0.28""#, r#"ixx="-1e200""#);
+        let bad = FULL.replace(r#"ixx="0.28""#, r#"ixx="-1e200""#);
         let model = build_model(&bad, "f.urdf").unwrap();
         let w = &model.warnings()[0];
         assert_eq!(w.kind, K::InvalidInertia, "{w}");
