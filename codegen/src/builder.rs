@@ -132,6 +132,13 @@ impl Builder {
         self
     }
 
+    /// Also emit the parametric family (regressor, base parameters,
+    /// `*_with(params, ..)` variants); default false.
+    pub fn parameters(mut self, yes: bool) -> Self {
+        self.options.parameters = yes;
+        self
+    }
+
     /// Refuse a URDF that loads only with warnings (a non-physical inertia,
     /// a `<mimic>` in a fixed joint); default false: warn and generate.
     pub fn strict(mut self, yes: bool) -> Self {

@@ -15,7 +15,9 @@ use symdyn_model::LinkFrame;
 
 use crate::error::{GenerateError, GenerateErrorKind};
 use crate::expr::Id;
+use crate::expr::Input;
 use crate::kinematics::SymModel;
+use crate::params::InertialParams;
 use crate::signature::{Arg, Dim};
 use crate::{CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea};
 
@@ -33,6 +35,18 @@ pub enum Scope {
     Robot,
 }
 
+/// What a function needs of the model and the options.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Needs {
+    /// Kinematics only: always emitted.
+    Kinematics,
+    /// Inertial data: left out with [`Options::dynamics`](crate::Options::dynamics) off.
+    Dynamics,
+    /// The parametric family (regressor, `_with` variants): emitted with
+    /// [`Options::parameters`](crate::Options::parameters) on.
+    Parameters,
+}
+
 /// One generated function: its name, signature, documentation and builder.
 #[derive(Clone, Copy, Debug)]
 pub struct FunctionDef {
@@ -40,8 +54,8 @@ pub struct FunctionDef {
     pub name: &'static str,
     /// Once per tip, or once per robot.
     pub scope: Scope,
-    /// Needs inertial data: left out with [`Options::dynamics`](crate::Options::dynamics) off.
-    pub dynamics: bool,
+    /// What the function needs, and so which option leaves it out.
+    pub needs: Needs,
     /// The arguments, in order.
     pub args: &'static [Arg],
     /// The return shape: one array shape (empty for a scalar `f64`), or
@@ -80,7 +94,7 @@ functions! {
     Fk => {
         name: "fk",
         scope: Scope::Tip,
-        dynamics: false,
+        needs: Needs::Kinematics,
         args: Q,
         shape: &[&[Dim::Lit(4), Dim::Lit(4)]],
         doc: &[" Base → {tip} pose: 4×4 homogeneous matrix, row-major."],
@@ -90,7 +104,7 @@ functions! {
     Jacobian => {
         name: "jacobian",
         scope: Scope::Tip,
-        dynamics: false,
+        needs: Needs::Kinematics,
         args: Q,
         shape: &[&[Dim::Lit(6), Dim::Nv]],
         doc: &[
@@ -103,7 +117,7 @@ functions! {
     FkJacobian => {
         name: "fk_jacobian",
         scope: Scope::Tip,
-        dynamics: false,
+        needs: Needs::Kinematics,
         args: Q,
         shape: &[&[Dim::Lit(4), Dim::Lit(4)], &[Dim::Lit(6), Dim::Nv]],
         doc: &[
@@ -120,7 +134,7 @@ functions! {
     MassMatrix => {
         name: "mass_matrix",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: Q,
         shape: &[&[Dim::Nv, Dim::Nv]],
         doc: &[" Joint-space mass matrix `M(q)` (symmetric positive definite)."],
@@ -130,7 +144,7 @@ functions! {
     Christoffel => {
         name: "christoffel",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: Q,
         shape: &[&[Dim::Nv, Dim::Nv, Dim::Nv]],
         doc: &[
@@ -143,7 +157,7 @@ functions! {
     CoriolisMatrix => {
         name: "coriolis_matrix",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: Q_QD,
         shape: &[&[Dim::Nv, Dim::Nv]],
         doc: &[
@@ -156,7 +170,7 @@ functions! {
     Gravity => {
         name: "gravity",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: Q,
         shape: &[&[Dim::Nv]],
         doc: &[" Gravity torques `g(q) = ∂U/∂q`."],
@@ -169,7 +183,7 @@ functions! {
     InverseDynamics => {
         name: "inverse_dynamics",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
         shape: &[&[Dim::Nv]],
         doc: &[
@@ -185,7 +199,7 @@ functions! {
     ForwardDynamics => {
         name: "forward_dynamics",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
         shape: &[&[Dim::Nv]],
         doc: &[
@@ -198,7 +212,7 @@ functions! {
     KineticEnergy => {
         name: "kinetic_energy",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: Q_QD,
         shape: &[&[]],
         doc: &[" Kinetic energy `½ q̇ᵀ M q̇`."],
@@ -208,11 +222,92 @@ functions! {
     PotentialEnergy => {
         name: "potential_energy",
         scope: Scope::Robot,
-        dynamics: true,
+        needs: Needs::Dynamics,
         args: Q,
         shape: &[&[]],
         doc: &[" Potential energy `U(q)` in the gravity field, zero at the base origin."],
         build: |l, _| Ok(vec![energy::potential_energy(&mut l.sm, &l.gravity)]),
+    },
+    /// `regressor`.
+    Regressor => {
+        name: "regressor",
+        scope: Scope::Robot,
+        needs: Needs::Parameters,
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: &[&[Dim::Nv, Dim::Params]],
+        doc: &[
+            " Joint torque regressor `Y(q, q̇, q̈)`: `inverse_dynamics(q, qd, qdd) = Y · PARAMS`,",
+            " linear in the inertial parameters (10 per body, see [`PARAMS`]).",
+        ],
+        build: |l, _| Ok(l.regressor()),
+    },
+    /// `base_regressor`.
+    BaseRegressor => {
+        name: "base_regressor",
+        scope: Scope::Robot,
+        needs: Needs::Parameters,
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: &[&[Dim::Nv, Dim::BaseParams]],
+        doc: &[
+            " The regressor's columns of the base parameters: `inverse_dynamics = Y_b · β` with",
+            " `β = BASE_MAP · PARAMS` (see [`BASE_PARAMS`]); full column rank.",
+        ],
+        build: |l, _| {
+            let y = l.regressor();
+            let cols = l.base_params().columns.clone();
+            let p = 10 * l.sm.model.bodies();
+            Ok((0..l.sm.model.nv())
+                .flat_map(|i| cols.iter().map(move |&c| (i, c)))
+                .map(|(i, c)| y[i * p + c])
+                .collect())
+        },
+    },
+    /// `inverse_dynamics_with`.
+    InverseDynamicsWith => {
+        name: "inverse_dynamics_with",
+        scope: Scope::Robot,
+        needs: Needs::Parameters,
+        args: &[Arg::Params, Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: &[&[Dim::Nv]],
+        doc: &[" [`inverse_dynamics`] for the inertial parameters `params` (layout of [`PARAMS`])."],
+        build: |l, _| Ok(l.parametric_id()),
+    },
+    /// `mass_matrix_with`.
+    MassMatrixWith => {
+        name: "mass_matrix_with",
+        scope: Scope::Robot,
+        needs: Needs::Parameters,
+        args: &[Arg::Params, Arg::Q],
+        shape: &[&[Dim::Nv, Dim::Nv]],
+        doc: &[" [`mass_matrix`] for the inertial parameters `params`."],
+        build: |l, _| Ok(with_params(l, |l| crba::mass_matrix(&mut l.sm)).into_iter().flatten().collect()),
+    },
+    /// `gravity_with`.
+    GravityWith => {
+        name: "gravity_with",
+        scope: Scope::Robot,
+        needs: Needs::Parameters,
+        args: &[Arg::Params, Arg::Q],
+        shape: &[&[Dim::Nv]],
+        doc: &[" [`gravity`] for the inertial parameters `params`."],
+        build: |l, _| {
+            let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
+            let gravity = l.gravity;
+            Ok(with_params(l, |l| rnea::rnea(&mut l.sm, &zeros, &zeros, &gravity)))
+        },
+    },
+    /// `forward_dynamics_with`.
+    ForwardDynamicsWith => {
+        name: "forward_dynamics_with",
+        scope: Scope::Robot,
+        needs: Needs::Parameters,
+        args: &[Arg::Params, Arg::Q, Arg::Qd, Arg::Tau],
+        shape: &[&[Dim::Nv]],
+        doc: &[
+            " [`forward_dynamics`] for the inertial parameters `params`; `M(params)` must be",
+            " positive definite (it is not checked: parameters are run-time values).",
+        ],
+        build: build_forward_dynamics_with,
     },
 }
 
@@ -312,6 +407,45 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
     Ok(x)
 }
 
+/// Runs `f` with the inertial parameters as inputs (`params`), then restores
+/// the constants: the parametric functions share the graph, not the caches.
+fn with_params<T>(l: &mut Lowering, f: impl FnOnce(&mut Lowering) -> T) -> T {
+    let saved = l.sm.params;
+    l.sm.params = InertialParams::Inputs;
+    let out = f(l);
+    l.sm.params = saved;
+    out
+}
+
+fn build_forward_dynamics_with(l: &mut Lowering, tip: usize) -> Result<Vec<Id>, GenerateError> {
+    // The URDF's own parameters must give an invertible M (the same refusal
+    // as forward_dynamics); other parameters are the caller's responsibility.
+    build_forward_dynamics(l, tip)?;
+    let gravity = l.gravity;
+    with_params(l, |l| {
+        let qd = l.sm.qd.clone();
+        let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
+        let bias = rnea::rnea(&mut l.sm, &qd, &zeros, &gravity);
+        let tau = l.sm.tau.clone();
+        let rhs: Vec<Id> = tau.iter().zip(&bias).map(|(&t, &b)| l.sm.g.sub(t, b)).collect();
+        let m = crba::mass_matrix(&mut l.sm);
+        Ok(forward_dynamics::solve_mass_matrix(&mut l.sm, &m, &rhs)
+            .expect("a symbolic pivot is never the constant zero"))
+    })
+}
+
+/// The base parameters of a model: which columns of the regressor are
+/// independent, and how the standard parameters combine into them.
+#[derive(Clone, Debug)]
+pub struct BaseParams {
+    /// Regressor columns (standard parameter indices) of the base parameters.
+    pub columns: Vec<usize>,
+    /// `β = map · π`: one row per base parameter over the standard ones.
+    pub map: Vec<Vec<f64>>,
+    /// Each base parameter as a readable combination, e.g. `Izz_0 + 0.5·m_1`.
+    pub names: Vec<String>,
+}
+
 /// The state of one lowering: the graph, the options the builders need, and
 /// the quantities several functions share, each built on first use.
 pub struct Lowering<'m> {
@@ -327,6 +461,9 @@ pub struct Lowering<'m> {
     jacobian: Vec<Option<Vec<Id>>>,
     mass_matrix: Option<Vec<Vec<Id>>>,
     christoffel: Option<Vec<Id>>,
+    parametric_id: Option<Vec<Id>>,
+    regressor: Option<Vec<Id>>,
+    base_params: Option<BaseParams>,
 }
 
 impl<'m> Lowering<'m> {
@@ -347,7 +484,54 @@ impl<'m> Lowering<'m> {
             jacobian: vec![None; n],
             mass_matrix: None,
             christoffel: None,
+            parametric_id: None,
+            regressor: None,
+            base_params: None,
         }
+    }
+
+    /// `τ(params, q, q̇, q̈)` with the parameters as inputs.
+    pub fn parametric_id(&mut self) -> Vec<Id> {
+        if self.parametric_id.is_none() {
+            let (qd, qdd, gravity) = (self.sm.qd.clone(), self.sm.qdd.clone(), self.gravity);
+            let tau = with_params(self, |l| rnea::rnea(&mut l.sm, &qd, &qdd, &gravity));
+            self.parametric_id = Some(tau);
+        }
+        self.parametric_id.clone().expect("just built")
+    }
+
+    /// `Y = ∂τ/∂π`, nv × (10 · bodies) row-major: τ is linear in π, so the
+    /// derivative is exact and free of π.
+    pub fn regressor(&mut self) -> Vec<Id> {
+        if self.regressor.is_none() {
+            let tau = self.parametric_id();
+            let p = 10 * self.sm.model.bodies();
+            let cols: Vec<Vec<Id>> = (0..p)
+                .map(|k| {
+                    let wrt = Input { arg: Arg::Params.id(), index: k as u16 };
+                    self.sm.g.diff(&tau, wrt)
+                })
+                .collect();
+            let nv = self.sm.model.nv();
+            self.regressor = Some((0..nv).flat_map(|i| cols.iter().map(move |c| c[i])).collect());
+        }
+        self.regressor.clone().expect("just built")
+    }
+
+    /// The base parameters, computed numerically from the regressor (see
+    /// [`crate::params::base_params`]).
+    pub fn base_params(&mut self) -> &BaseParams {
+        if self.base_params.is_none() {
+            let y = self.regressor();
+            let base = crate::params::base_params(&self.sm, &y);
+            self.base_params = Some(base);
+        }
+        self.base_params.as_ref().expect("just built")
+    }
+
+    /// The base parameters if they were computed.
+    pub fn computed_base_params(&self) -> Option<&BaseParams> {
+        self.base_params.as_ref()
     }
 
     /// Base → tip pose, 4×4 row-major.

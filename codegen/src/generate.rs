@@ -10,7 +10,7 @@ use symdyn_model::Model;
 use crate::emit::{EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
 use crate::error::{GenerateError, GenerateErrorKind};
 pub use crate::functions::Function;
-use crate::functions::{FUNCTIONS, FunctionDef, Lowering, Scope};
+use crate::functions::{BaseParams, FUNCTIONS, FunctionDef, Lowering, Needs, Scope};
 use crate::kinematics::SymModel;
 
 /// The generator's version, written into every header.
@@ -50,6 +50,12 @@ pub struct Options {
     pub skip: Vec<Function>,
     /// How the Coriolis matrix is formed (the same matrix either way).
     pub coriolis: CoriolisForm,
+    /// Also emit the parametric family: `regressor`, `base_regressor`,
+    /// `inverse_dynamics_with`, `mass_matrix_with`, `gravity_with`,
+    /// `forward_dynamics_with`, and the constants `BODIES`, `PARAMS`,
+    /// `BASE_PARAM_COUNT`, `BASE_PARAMS`, `BASE_MAP`. Off by default: they
+    /// add compile time that a controller with fixed parameters does not need.
+    pub parameters: bool,
     /// Refuse a model that loaded with warnings ([`Model::warnings`]: a
     /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
     /// generating from the values as given.
@@ -81,6 +87,7 @@ impl Default for Options {
             skip: Vec::new(),
             coriolis: CoriolisForm::default(),
             strict: false,
+            parameters: false,
         }
     }
 }
@@ -218,6 +225,8 @@ pub struct Lowered<'m> {
     pub specs: Vec<FnSpec>,
     /// The tip frames, first is the default.
     pub tips: Vec<symdyn_model::LinkFrame>,
+    /// The base parameters, when a function needed them.
+    pub base_params: Option<BaseParams>,
 }
 
 impl Lowered<'_> {
@@ -350,7 +359,11 @@ pub fn lower_with<'m>(
         .map(|f| f.def());
     let defs: Vec<&FunctionDef> = table
         .chain(extra)
-        .filter(|d| opts.dynamics || !d.dynamics)
+        .filter(|d| match d.needs {
+            Needs::Kinematics => true,
+            Needs::Dynamics => opts.dynamics,
+            Needs::Parameters => opts.dynamics && opts.parameters,
+        })
         .collect();
     debug_assert_eq!(FUNCTIONS.len(), Function::ALL.len());
 
@@ -381,10 +394,15 @@ pub fn lower_with<'m>(
     for def in defs.iter().filter(|d| d.scope == Scope::Robot) {
         specs.push(spec(&mut lowering, def, 0, "", "")?);
     }
+    if opts.parameters && opts.dynamics {
+        lowering.base_params();
+    }
+    let base_params = lowering.computed_base_params().cloned();
     Ok(Lowered {
         sm: lowering.sm,
         specs,
         tips: lowering.tips,
+        base_params,
     })
 }
 
@@ -423,8 +441,14 @@ pub fn generate_with(
     opts: &Options,
     extra: &[FunctionDef],
 ) -> Result<Generated, GenerateError> {
-    let Lowered { sm, specs, tips } = lower_with(model, opts, extra)?;
-    let sizes = sm.sizes();
+    let Lowered {
+        sm,
+        specs,
+        tips,
+        base_params,
+    } = lower_with(model, opts, extra)?;
+    let mut sizes = sm.sizes();
+    sizes.base_params = base_params.as_ref().map_or(0, |b| b.columns.len());
     let emit_opts = EmitOptions {
         no_std: opts.no_std,
         max_statements: opts.max_statements,
@@ -446,11 +470,14 @@ pub fn generate_with(
         stats.push(s);
     }
 
-    let constants = constants(
+    let mut constants = constants(
         model,
         &tips.iter().map(|t| t.link.as_str()).collect::<Vec<_>>(),
         &opts.gravity,
     );
+    if let Some(base) = &base_params {
+        constants.extend(parameter_constants(model, base));
+    }
     let sincos: TokenStream = if opts.fast_trig {
         crate::emit::sincos_source()
             .parse()
@@ -541,6 +568,40 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
         /// Tip links: `fk`/`jacobian` are for the first.
         pub const TIP_LINKS: [&str; #ntips] = [#(#tip_lits),*];
         #mimic
+    }
+}
+
+/// The constants of the parametric family.
+fn parameter_constants(model: &Model, base: &BaseParams) -> TokenStream {
+    let bodies = Literal::usize_unsuffixed(model.bodies());
+    let params = f64_array(crate::params::model_params(model).into_iter());
+    let count = Literal::usize_unsuffixed(base.columns.len());
+    let names: Vec<Literal> = base.names.iter().map(|n| Literal::string(n)).collect();
+    let rows: Vec<TokenStream> = base
+        .map
+        .iter()
+        .map(|row| f64_array(row.iter().copied()))
+        .collect();
+    let threshold = f64_lit(crate::params::BASE_PARAM_THRESHOLD);
+    let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery)]);
+    quote! {
+        /// Moving bodies (fixed joints merged): one per joint, mimic joints included.
+        pub const BODIES: usize = #bodies;
+        /// The URDF's inertial parameters, 10 per body in model order:
+        /// `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]`, the inertia about
+        /// the body frame's origin in body axes. `regressor(..) · PARAMS` is
+        /// `inverse_dynamics(..)`.
+        #lints
+        pub const PARAMS: [f64; 10 * BODIES] = #params;
+        /// Number of base parameters: the identifiable combinations of `PARAMS`
+        /// (numerical rank of the stacked regressor, pivots above
+        #[doc = concat!(" ", stringify!(#threshold), " of the largest).")]
+        pub const BASE_PARAM_COUNT: usize = #count;
+        /// Each base parameter as a combination of standard ones (`m_2` is body 2's mass).
+        pub const BASE_PARAMS: [&str; BASE_PARAM_COUNT] = [#(#names),*];
+        /// `β = BASE_MAP · π`: the base parameters of parameters `π`.
+        #lints
+        pub const BASE_MAP: [[f64; 10 * BODIES]; BASE_PARAM_COUNT] = [#(#rows),*];
     }
 }
 
@@ -678,7 +739,11 @@ mod tests {
         let model = Model::from_urdf_str(TWO, "two.urdf").unwrap();
         let all = generate(&model, &Options::default()).unwrap();
         let names: Vec<&str> = all.functions.iter().map(|f| f.name.as_str()).collect();
-        let every: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
+        let every: Vec<&str> = Function::ALL
+            .iter()
+            .filter(|f| f.def().needs != Needs::Parameters)
+            .map(|f| f.name())
+            .collect();
         assert_eq!(names, every);
         let skip = vec![
             Function::Christoffel,
@@ -693,7 +758,7 @@ mod tests {
             },
         )
         .unwrap();
-        for &f in Function::ALL {
+        for &f in Function::ALL.iter().filter(|f| f.def().needs != Needs::Parameters) {
             let emitted = some.source.contains(&format!("pub fn {}(", f.name()));
             assert_eq!(emitted, !skip.contains(&f), "{f}");
         }

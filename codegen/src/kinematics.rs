@@ -75,6 +75,8 @@ impl<'m> SymModel<'m> {
         Sizes {
             nq: self.model.nq(),
             nv: self.model.nv(),
+            params: 10 * self.model.bodies(),
+            base_params: 0,
         }
     }
 

@@ -57,7 +57,7 @@ pub mod sym;
 
 pub use builder::{BuildError, Builder};
 pub use error::{GenerateError, GenerateErrorKind};
-pub use functions::{Function, FunctionDef, Lowering, Scope};
+pub use functions::{BaseParams, Function, FunctionDef, Lowering, Needs, Scope};
 pub use generate::{
     CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate, generate_with, lower,
     lower_with, sanitize_ident,

@@ -22,11 +22,13 @@ pub enum Arg {
     Qdd = 2,
     /// Generalised forces `tau`, length `Nv`.
     Tau = 3,
+    /// Inertial parameters `params`, 10 per moving body (see [`crate::params`]).
+    Params = 4,
 }
 
 impl Arg {
     /// Every argument, in id order.
-    pub const ALL: [Arg; 4] = [Arg::Q, Arg::Qd, Arg::Qdd, Arg::Tau];
+    pub const ALL: [Arg; 5] = [Arg::Q, Arg::Qd, Arg::Qdd, Arg::Tau, Arg::Params];
 
     /// The id of this argument's inputs in the graph.
     pub const fn id(self) -> u8 {
@@ -45,6 +47,7 @@ impl Arg {
             Arg::Qd => "qd",
             Arg::Qdd => "qdd",
             Arg::Tau => "tau",
+            Arg::Params => "params",
         }
     }
 
@@ -58,6 +61,7 @@ impl Arg {
         match self {
             Arg::Q => Dim::Nq,
             Arg::Qd | Arg::Qdd | Arg::Tau => Dim::Nv,
+            Arg::Params => Dim::Params,
         }
     }
 }
@@ -69,6 +73,10 @@ pub enum Dim {
     Nq,
     /// The velocity vector's length (degrees of freedom).
     Nv,
+    /// The number of inertial parameters, `10 * BODIES`.
+    Params,
+    /// The number of base parameters, `BASE_PARAM_COUNT`.
+    BaseParams,
     /// A literal size.
     Lit(usize),
 }
@@ -80,6 +88,10 @@ pub struct Sizes {
     pub nq: usize,
     /// Length of `qd`, `qdd`, `tau`.
     pub nv: usize,
+    /// Number of inertial parameters (10 per moving body).
+    pub params: usize,
+    /// Number of base parameters (0 unless computed).
+    pub base_params: usize,
 }
 
 impl Dim {
@@ -88,6 +100,8 @@ impl Dim {
         match self {
             Dim::Nq => sizes.nq,
             Dim::Nv => sizes.nv,
+            Dim::Params => sizes.params,
+            Dim::BaseParams => sizes.base_params,
             Dim::Lit(k) => k,
         }
     }
@@ -97,6 +111,8 @@ impl Dim {
         match self {
             // Every joint kind has nq = nv = 1 so far: both are the module's `DOF`.
             Dim::Nq | Dim::Nv => quote!(DOF),
+            Dim::Params => quote!(10 * BODIES),
+            Dim::BaseParams => quote!(BASE_PARAM_COUNT),
             Dim::Lit(k) => {
                 let l = Literal::usize_unsuffixed(k);
                 quote!(#l)

@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::Command;
 
 use symdyn_codegen::{
-    Arg, Function, FunctionDef, Options, Scope, generate, generate_with, lower_with,
+    Arg, Function, FunctionDef, Needs, Options, Scope, generate, generate_with, lower_with,
 };
 use symdyn_model::Model;
 
@@ -14,7 +14,7 @@ use symdyn_model::Model;
 const TOTAL_MASS: FunctionDef = FunctionDef {
     name: "total_mass",
     scope: Scope::Robot,
-    dynamics: true,
+    needs: Needs::Dynamics,
     args: &[],
     shape: &[&[]],
     doc: &[" Total mass of the moving bodies, kg."],
@@ -31,7 +31,7 @@ const TOTAL_MASS: FunctionDef = FunctionDef {
 const TIP_X: FunctionDef = FunctionDef {
     name: "tip_x",
     scope: Scope::Tip,
-    dynamics: false,
+    needs: Needs::Kinematics,
     args: &[Arg::Q],
     shape: &[&[]],
     doc: &[" x coordinate of {tip} in the base frame, m."],
@@ -66,7 +66,11 @@ fn extra_functions_are_emitted_evaluated_and_leave_the_rest_unchanged() {
         // ones come last; the table's functions are the same code as without.
         let plain = generate(&model, &opts).unwrap();
         let names: Vec<&str> = with.functions.iter().map(|f| f.name.as_str()).collect();
-        let mut expected: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
+        let mut expected: Vec<&str> = Function::ALL
+            .iter()
+            .filter(|f| f.def().needs != Needs::Parameters)
+            .map(|f| f.name())
+            .collect();
         expected.insert(3, "tip_x");
         expected.push("total_mass");
         assert_eq!(names, expected, "{name}");

@@ -19,6 +19,10 @@ pub struct GenerateArgs {
     /// for every leaf. Default: the single leaf.
     #[arg(long = "tip", value_name = "LINK", value_delimiter = ',')]
     tips: Vec<String>,
+    /// Also emit the parametric family: regressor, base regressor and
+    /// parameters, and `*_with(params, ..)` variants of ID, M, g and FD.
+    #[arg(long)]
+    parameters: bool,
     /// Refuse a URDF that loads only with warnings (non-physical inertias,
     /// a mimic in a fixed joint) instead of generating from it as given.
     #[arg(long)]
@@ -64,6 +68,7 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
         skip: a.skip,
         coriolis: a.coriolis.into(),
         strict: a.strict,
+        parameters: a.parameters,
         ..Options::default()
     };
     if let Some(g) = a.gravity {
