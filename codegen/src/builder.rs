@@ -139,6 +139,13 @@ impl Builder {
         self
     }
 
+    /// Also emit the derivatives (`jacobian_dot`, `tip_bias_acceleration`,
+    /// `*_derivatives` of g, ID and FD); default false.
+    pub fn derivatives(mut self, yes: bool) -> Self {
+        self.options.derivatives = yes;
+        self
+    }
+
     /// Refuse a URDF that loads only with warnings (a non-physical inertia,
     /// a `<mimic>` in a fixed joint); default false: warn and generate.
     pub fn strict(mut self, yes: bool) -> Self {

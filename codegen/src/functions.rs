@@ -45,6 +45,12 @@ pub enum Needs {
     /// The parametric family (regressor, `_with` variants): emitted with
     /// [`Options::parameters`](crate::Options::parameters) on.
     Parameters,
+    /// Kinematic derivatives (`jacobian_dot`, `tip_bias_acceleration`):
+    /// emitted with [`Options::derivatives`](crate::Options::derivatives) on.
+    KinematicDerivatives,
+    /// Derivatives of the dynamics: emitted with
+    /// [`Options::derivatives`](crate::Options::derivatives) on.
+    DynamicsDerivatives,
 }
 
 /// One generated function: its name, signature, documentation and builder.
@@ -228,6 +234,91 @@ functions! {
         doc: &[" Potential energy `U(q)` in the gravity field, zero at the base origin."],
         build: |l, _| Ok(vec![energy::potential_energy(&mut l.sm, &l.gravity)]),
     },
+    /// `jacobian_dot` (and `jacobian_dot_<tip>`).
+    JacobianDot => {
+        name: "jacobian_dot",
+        scope: Scope::Tip,
+        needs: Needs::KinematicDerivatives,
+        args: Q_QD,
+        shape: &[&[Dim::Lit(6), Dim::Nv]],
+        doc: &[" Time derivative `J̇(q, q̇)` of [`jacobian{suffix}`] of {tip}, rows `vx vy vz wx wy wz`."],
+        build: |l, tip| {
+            let j = l.jacobian(tip);
+            Ok(along_qd(l, &j))
+        },
+    },
+    /// `tip_bias_acceleration` (and `tip_bias_acceleration_<tip>`).
+    TipBiasAcceleration => {
+        name: "tip_bias_acceleration",
+        scope: Scope::Tip,
+        needs: Needs::KinematicDerivatives,
+        args: Q_QD,
+        shape: &[&[Dim::Lit(6)]],
+        doc: &[
+            " `J̇ q̇` of {tip}: the tip's acceleration at `q̈ = 0` (`ẍ = J q̈ + J̇ q̇`), for",
+            " task-space control; linear part of the tip origin, angular, base axes.",
+        ],
+        build: |l, tip| {
+            let j = l.jacobian(tip);
+            let jd = along_qd(l, &j);
+            let (nv, qd) = (l.sm.model.nv(), l.sm.qd.clone());
+            let g = &mut l.sm.g;
+            Ok((0..6)
+                .map(|r| {
+                    let terms: Vec<Id> = (0..nv).map(|c| g.mul(jd[r * nv + c], qd[c])).collect();
+                    g.sum(terms)
+                })
+                .collect())
+        },
+    },
+    /// `gravity_derivatives`.
+    GravityDerivatives => {
+        name: "gravity_derivatives",
+        scope: Scope::Robot,
+        needs: Needs::DynamicsDerivatives,
+        args: Q,
+        shape: &[&[Dim::Nv, Dim::Nq]],
+        doc: &[" `∂g/∂q`, row-major `[i][j] = ∂g_i/∂q_j`."],
+        build: |l, _| {
+            let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
+            let gravity = l.gravity;
+            let g = rnea::rnea(&mut l.sm, &zeros, &zeros, &gravity);
+            Ok(jacobian_of(l, &g, &[Arg::Q]))
+        },
+    },
+    /// `inverse_dynamics_derivatives`.
+    InverseDynamicsDerivatives => {
+        name: "inverse_dynamics_derivatives",
+        scope: Scope::Robot,
+        needs: Needs::DynamicsDerivatives,
+        args: &[Arg::Q, Arg::Qd, Arg::Qdd],
+        shape: &[&[Dim::Nv, Dim::Nq], &[Dim::Nv, Dim::Nv]],
+        doc: &[
+            " `(∂τ/∂q, ∂τ/∂q̇)` of [`inverse_dynamics`], row-major `[i][j] = ∂τ_i/∂x_j`",
+            " (`∂τ/∂q̈` is [`mass_matrix`]). Forward-mode derivatives of the unrolled RNE.",
+        ],
+        build: |l, _| {
+            let (qd, qdd, gravity) = (l.sm.qd.clone(), l.sm.qdd.clone(), l.gravity);
+            let tau = rnea::rnea(&mut l.sm, &qd, &qdd, &gravity);
+            Ok(jacobian_of(l, &tau, &[Arg::Q, Arg::Qd]))
+        },
+    },
+    /// `forward_dynamics_derivatives`.
+    ForwardDynamicsDerivatives => {
+        name: "forward_dynamics_derivatives",
+        scope: Scope::Robot,
+        needs: Needs::DynamicsDerivatives,
+        args: &[Arg::Q, Arg::Qd, Arg::Tau],
+        shape: &[&[Dim::Nv, Dim::Nq], &[Dim::Nv, Dim::Nv], &[Dim::Nv, Dim::Nv]],
+        doc: &[
+            " `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`forward_dynamics`], row-major; `∂q̈/∂τ = M⁻¹`.",
+            " Forward-mode derivatives of the unrolled `Lᵀ D L` solve.",
+        ],
+        build: |l, tip| {
+            let fd = build_forward_dynamics(l, tip)?;
+            Ok(jacobian_of(l, &fd, &[Arg::Q, Arg::Qd, Arg::Tau]))
+        },
+    },
     /// `regressor`.
     Regressor => {
         name: "regressor",
@@ -407,6 +498,48 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
     Ok(x)
 }
 
+/// `d/dt` of row-major expressions of `q` along `q̇` (forward mode).
+fn along_qd(l: &mut Lowering, of: &[Id]) -> Vec<Id> {
+    let tangent: std::collections::HashMap<Input, Id> = (0..l.sm.model.nq())
+        .map(|k| {
+            (
+                Input {
+                    arg: Arg::Q.id(),
+                    index: k as u16,
+                },
+                l.sm.qd[k],
+            )
+        })
+        .collect();
+    l.sm.g.diff_along(of, &tangent)
+}
+
+/// The Jacobians of `of` with respect to each argument in `wrt`, one
+/// row-major matrix after the other (`[i][j] = ∂of_i/∂arg_j`).
+fn jacobian_of(l: &mut Lowering, of: &[Id], wrt: &[Arg]) -> Vec<Id> {
+    let mut out = Vec::new();
+    for &arg in wrt {
+        let n = match arg {
+            Arg::Q => l.sm.model.nq(),
+            Arg::Params => 10 * l.sm.model.bodies(),
+            Arg::Qd | Arg::Qdd | Arg::Tau => l.sm.model.nv(),
+        };
+        let cols: Vec<Vec<Id>> = (0..n)
+            .map(|j| {
+                l.sm.g.diff(
+                    of,
+                    Input {
+                        arg: arg.id(),
+                        index: j as u16,
+                    },
+                )
+            })
+            .collect();
+        out.extend((0..of.len()).flat_map(|i| cols.iter().map(move |c| c[i])));
+    }
+    out
+}
+
 /// Runs `f` with the inertial parameters as inputs (`params`), then restores
 /// the constants: the parametric functions share the graph, not the caches.
 fn with_params<T>(l: &mut Lowering, f: impl FnOnce(&mut Lowering) -> T) -> T {
@@ -427,7 +560,11 @@ fn build_forward_dynamics_with(l: &mut Lowering, tip: usize) -> Result<Vec<Id>, 
         let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
         let bias = rnea::rnea(&mut l.sm, &qd, &zeros, &gravity);
         let tau = l.sm.tau.clone();
-        let rhs: Vec<Id> = tau.iter().zip(&bias).map(|(&t, &b)| l.sm.g.sub(t, b)).collect();
+        let rhs: Vec<Id> = tau
+            .iter()
+            .zip(&bias)
+            .map(|(&t, &b)| l.sm.g.sub(t, b))
+            .collect();
         let m = crba::mass_matrix(&mut l.sm);
         Ok(forward_dynamics::solve_mass_matrix(&mut l.sm, &m, &rhs)
             .expect("a symbolic pivot is never the constant zero"))
@@ -508,12 +645,19 @@ impl<'m> Lowering<'m> {
             let p = 10 * self.sm.model.bodies();
             let cols: Vec<Vec<Id>> = (0..p)
                 .map(|k| {
-                    let wrt = Input { arg: Arg::Params.id(), index: k as u16 };
+                    let wrt = Input {
+                        arg: Arg::Params.id(),
+                        index: k as u16,
+                    };
                     self.sm.g.diff(&tau, wrt)
                 })
                 .collect();
             let nv = self.sm.model.nv();
-            self.regressor = Some((0..nv).flat_map(|i| cols.iter().map(move |c| c[i])).collect());
+            self.regressor = Some(
+                (0..nv)
+                    .flat_map(|i| cols.iter().map(move |c| c[i]))
+                    .collect(),
+            );
         }
         self.regressor.clone().expect("just built")
     }

@@ -56,6 +56,10 @@ pub struct Options {
     /// `BASE_PARAM_COUNT`, `BASE_PARAMS`, `BASE_MAP`. Off by default: they
     /// add compile time that a controller with fixed parameters does not need.
     pub parameters: bool,
+    /// Also emit derivatives: `jacobian_dot`, `tip_bias_acceleration` (per
+    /// tip), `gravity_derivatives`, `inverse_dynamics_derivatives`,
+    /// `forward_dynamics_derivatives`. Off by default.
+    pub derivatives: bool,
     /// Refuse a model that loaded with warnings ([`Model::warnings`]: a
     /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
     /// generating from the values as given.
@@ -88,6 +92,7 @@ impl Default for Options {
             coriolis: CoriolisForm::default(),
             strict: false,
             parameters: false,
+            derivatives: false,
         }
     }
 }
@@ -363,6 +368,8 @@ pub fn lower_with<'m>(
             Needs::Kinematics => true,
             Needs::Dynamics => opts.dynamics,
             Needs::Parameters => opts.dynamics && opts.parameters,
+            Needs::KinematicDerivatives => opts.derivatives,
+            Needs::DynamicsDerivatives => opts.dynamics && opts.derivatives,
         })
         .collect();
     debug_assert_eq!(FUNCTIONS.len(), Function::ALL.len());
@@ -741,7 +748,7 @@ mod tests {
         let names: Vec<&str> = all.functions.iter().map(|f| f.name.as_str()).collect();
         let every: Vec<&str> = Function::ALL
             .iter()
-            .filter(|f| f.def().needs != Needs::Parameters)
+            .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
             .map(|f| f.name())
             .collect();
         assert_eq!(names, every);
@@ -758,7 +765,10 @@ mod tests {
             },
         )
         .unwrap();
-        for &f in Function::ALL.iter().filter(|f| f.def().needs != Needs::Parameters) {
+        for &f in Function::ALL
+            .iter()
+            .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
+        {
             let emitted = some.source.contains(&format!("pub fn {}(", f.name()));
             assert_eq!(emitted, !skip.contains(&f), "{f}");
         }

@@ -54,7 +54,9 @@ pub fn model_params(model: &Model) -> Vec<f64> {
 
 /// The name of parameter `k`, e.g. `m_2` or `Ixx_0` (body index after the underscore).
 pub fn param_name(k: usize) -> String {
-    const NAMES: [&str; 10] = ["m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"];
+    const NAMES: [&str; 10] = [
+        "m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz",
+    ];
     format!("{}_{}", NAMES[k % 10], k / 10)
 }
 
@@ -73,7 +75,9 @@ impl SymModel<'_> {
             }
             InertialParams::Inputs => {
                 let g = &mut self.g;
-                let p: Vec<_> = (0..10).map(|k| g.input(Arg::Params.id(), 10 * i + k)).collect();
+                let p: Vec<_> = (0..10)
+                    .map(|k| g.input(Arg::Params.id(), 10 * i + k))
+                    .collect();
                 SymInertia {
                     mass: p[0],
                     first_moment: [p[1], p[2], p[3]],
@@ -116,7 +120,10 @@ pub fn base_params(sm: &SymModel, y: &[crate::expr::Id]) -> crate::functions::Ba
     };
     let mut stacked = DMatrix::<f64>::zeros(samples * nv, p);
     for s in 0..samples {
-        let q: Vec<f64> = ranges.iter().map(|&(lo, hi)| lo + uniform() * (hi - lo)).collect();
+        let q: Vec<f64> = ranges
+            .iter()
+            .map(|&(lo, hi)| lo + uniform() * (hi - lo))
+            .collect();
         let qd: Vec<f64> = (0..nv).map(|_| 2.0 * uniform() - 1.0).collect();
         let qdd: Vec<f64> = (0..nv).map(|_| 2.0 * uniform() - 1.0).collect();
         let values = sm.g.eval(y, |input| match Arg::from_id(input.arg) {
@@ -187,5 +194,9 @@ pub fn base_params(sm: &SymModel, y: &[crate::expr::Id]) -> crate::functions::Ba
             text
         })
         .collect();
-    crate::functions::BaseParams { columns, map, names }
+    crate::functions::BaseParams {
+        columns,
+        map,
+        names,
+    }
 }

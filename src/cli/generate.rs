@@ -23,6 +23,10 @@ pub struct GenerateArgs {
     /// parameters, and `*_with(params, ..)` variants of ID, M, g and FD.
     #[arg(long)]
     parameters: bool,
+    /// Also emit derivatives: jacobian_dot, tip_bias_acceleration and the
+    /// derivatives of gravity, inverse and forward dynamics.
+    #[arg(long)]
+    derivatives: bool,
     /// Refuse a URDF that loads only with warnings (non-physical inertias,
     /// a mimic in a fixed joint) instead of generating from it as given.
     #[arg(long)]
@@ -69,6 +73,7 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
         coriolis: a.coriolis.into(),
         strict: a.strict,
         parameters: a.parameters,
+        derivatives: a.derivatives,
         ..Options::default()
     };
     if let Some(g) = a.gravity {
