@@ -14,6 +14,13 @@
 //!
 //! It depends on no other symdyn crate.
 //!
+//! Features: `std` (default) is the [`Model`], its joints and errors and
+//! URDF loading. Without it the crate is `#![no_std]` and holds what a robot
+//! needs at run time, with nothing but `core`: [`RigidTransform`], [`Inertia`]
+//! and the [`spatial`] algebra (symdyn-runtime's IK, control and simulation
+//! over generated robots build on that). `testing` (implies `std`): random
+//! URDF robots for property tests.
+//!
 //! ```
 //! use symdyn_model::Model;
 //! let urdf = r#"<robot name="one">
@@ -30,19 +37,28 @@
 //! assert_eq!(x.translation.z, 0.25);
 //! ```
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
+#[cfg(feature = "std")]
 pub mod error;
 pub mod inertia;
+#[cfg(feature = "std")]
 pub mod joint;
+#[cfg(feature = "std")]
 pub mod model;
 pub mod spatial;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod transform;
+#[cfg(feature = "std")]
 mod urdf;
 
+#[cfg(feature = "std")]
 pub use error::{ModelError, ModelErrorKind};
 pub use inertia::Inertia;
+#[cfg(feature = "std")]
 pub use joint::{Joint, JointKind, axis_angle};
+#[cfg(feature = "std")]
 pub use model::{LinkFrame, Model};
 pub use spatial::{Force, Motion, SpatialInertia};
 pub use transform::RigidTransform;

@@ -35,7 +35,9 @@ impl RigidTransform {
     /// Entries within a few ulps of 0 or ±1 are snapped to exactly that value,
     /// so that `cos(π/2) = 6e-17` becomes 0. The change is below 1e-15, far
     /// under every tolerance, and both the generator and the generic
-    /// algorithms see the same snapped model.
+    /// algorithms see the same snapped model. (Feature `std`: it needs the
+    /// platform's `sin_cos`.)
+    #[cfg(feature = "std")]
     pub fn from_rpy_xyz(rpy: [f64; 3], xyz: [f64; 3]) -> Self {
         let (sr, cr) = rpy[0].sin_cos();
         let (sp, cp) = rpy[1].sin_cos();
@@ -102,6 +104,7 @@ impl RigidTransform {
     }
 }
 
+#[cfg(feature = "std")]
 /// Snaps values within 4 ulps of -1, 0 or 1 to exactly that value.
 fn snap_unit(x: f64) -> f64 {
     const TOL: f64 = 4.0 * f64::EPSILON;

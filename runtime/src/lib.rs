@@ -18,38 +18,76 @@
 //! let pose = robot.fk(&[0.5].into());
 //! assert!((pose.rotation[(1, 0)] - 0.5f64.sin()).abs() < 1e-15);
 //! ```
+//!
+//! ## Features and `#![no_std]`
+//!
+//! - `std` (default): the [`Model`] and URDF loading (symdyn-model's `std`),
+//!   [`GenericRobot`] and the generic algorithms over a model
+//!   ([`kinematics`], [`rnea`], [`crba`], [`coriolis`], [`forward_dynamics`],
+//!   [`energy`]).
+//! - `alloc` (implied by `std`): what needs a heap, [`trajectory::JointPath`]
+//!   and [`trajectory::solve_path`], [`simulate::Simulator::record`].
+//!
+//! Without them (`default-features = false`) the crate is `#![no_std]` and
+//! needs nothing but `core`: the robot traits, [`impl_generated_robot!`], IK
+//! ([`ik`], [`so3`]), controllers ([`control`]), the integrators
+//! ([`simulate`]) and the Cartesian paths of [`trajectory`] run on generated
+//! robots in firmware (`examples/user-crate` is such a crate).
+
+#![cfg_attr(not(feature = "std"), no_std)]
+
+#[cfg(all(feature = "alloc", not(feature = "std")))]
+extern crate alloc;
 
 pub mod adapter;
 pub mod control;
+#[cfg(feature = "std")]
 pub mod coriolis;
+#[cfg(feature = "std")]
 pub mod crba;
+#[cfg(feature = "std")]
 pub mod energy;
+#[cfg(feature = "std")]
 pub mod forward_dynamics;
+#[cfg(feature = "std")]
 pub mod generic;
 pub mod ik;
+#[cfg(feature = "std")]
 pub mod kinematics;
+#[cfg(not(feature = "std"))]
+mod math;
+#[cfg(feature = "std")]
 pub mod rnea;
 pub mod robot;
 pub mod simulate;
 pub mod so3;
 pub mod trajectory;
 
-/// The robot model this crate's algorithms run on (re-exported `symdyn-model`).
+/// The linear algebra of the traits (`JointVector` is an `SVector`,
+/// `RigidTransform` holds a `Matrix3` and a `Vector3`), for building targets.
+pub use nalgebra;
+/// The robot model this crate's algorithms run on (re-exported `symdyn-model`;
+/// without `std`, its `core`-only part: transforms, inertias, spatial algebra).
 pub use symdyn_model as model;
 pub use symdyn_model::spatial;
 /// Random robots for property tests (re-exported `symdyn_model::testing`).
 #[cfg(feature = "testing")]
 pub use symdyn_model::{dispatch_dof, testing};
 
+#[cfg(feature = "std")]
 pub use coriolis::{christoffel, coriolis_matrix};
+#[cfg(feature = "std")]
 pub use crba::crba;
+#[cfg(feature = "std")]
 pub use energy::{kinetic_energy, potential_energy};
+#[cfg(feature = "std")]
 pub use forward_dynamics::{ForwardDynamicsError, forward_dynamics, try_forward_dynamics};
+#[cfg(feature = "std")]
 pub use generic::GenericRobot;
 pub use ik::{IkError, IkSolution, IkSolver};
+#[cfg(feature = "std")]
 pub use rnea::{generalized_gravity, nonlinear_effects, rnea};
 pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
-pub use symdyn_model::{
-    Force, Inertia, Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind, Motion,
-    RigidTransform, SpatialInertia,
-};
+pub use symdyn_model::{Force, Inertia, Motion, RigidTransform, SpatialInertia};
+#[cfg(feature = "std")]
+pub use symdyn_model::{Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind};

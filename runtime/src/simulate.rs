@@ -47,7 +47,12 @@
 //! assert!((e1 - e0).abs() < 1e-9 * e0.abs());
 //! ```
 
+#[cfg(all(feature = "alloc", not(feature = "std")))]
+use alloc::vec::Vec;
+
 use crate::control::Controller;
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{Dynamics, JointVector};
 
 /// Time integration scheme.
@@ -157,8 +162,8 @@ pub enum Quantity {
     Torque,
 }
 
-impl std::fmt::Display for Quantity {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl core::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
             Quantity::Position => "position",
             Quantity::Velocity => "velocity",
@@ -404,10 +409,12 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         Ok(state)
     }
 
-    /// [`run`](Self::run), recording every sample into a preallocated `Vec`.
+    /// [`run`](Self::run), recording every sample into a preallocated `Vec`
+    /// (feature `alloc`).
     ///
     /// # Errors
     /// As [`run`](Self::run); the partial recording is dropped.
+    #[cfg(feature = "alloc")]
     pub fn record<C>(
         &self,
         initial: State<N>,

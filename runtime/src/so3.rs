@@ -21,6 +21,8 @@
 use core::f64::consts::PI;
 
 use nalgebra::{Matrix3, Vector3};
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 
 /// Below this `sin θ` (in [`matrix_to_zyz`]) the ZYZ angles `φ` and `ψ` are not
 /// separately defined and the fixed choice `ψ = 0` is made.

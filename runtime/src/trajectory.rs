@@ -25,13 +25,22 @@
 //! assert!((p.position - nalgebra::Vector3::new(0.4, 0.1, 0.4)).norm() < 1e-15);
 //! ```
 
-use std::f64::consts::PI;
+use core::f64::consts::PI;
 
+#[cfg(all(feature = "alloc", not(feature = "std")))]
+use alloc::vec::Vec;
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
+#[cfg(feature = "alloc")]
 use crate::control::{JointTarget, Reference};
-use crate::ik::{self, IkError, IkSolver, Tolerances};
-use crate::robot::{Jacobian, JointVector, Kinematics};
+#[cfg(feature = "alloc")]
+use crate::ik::IkSolver;
+use crate::ik::{self, IkError, Tolerances};
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
+#[cfg(feature = "alloc")]
+use crate::robot::Kinematics;
+use crate::robot::{Jacobian, JointVector};
 use symdyn_model::RigidTransform;
 
 /// Time derivative of the geometric Jacobian, `J̇ = Σ_k ∂J/∂q_k q̇_k`, from the
@@ -408,7 +417,8 @@ pub fn min_norm_rates<const N: usize>(
     Some((qd, row + null))
 }
 
-/// A sampled joint trajectory with its IK record.
+/// A sampled joint trajectory with its IK record (feature `alloc`).
+#[cfg(feature = "alloc")]
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointPath<const N: usize> {
     /// Sample period, s; sample `k` is at `t = k·dt`.
@@ -427,6 +437,7 @@ pub struct JointPath<const N: usize> {
     pub orientation_error: Vec<f64>,
 }
 
+#[cfg(feature = "alloc")]
 impl<const N: usize> JointPath<N> {
     /// Number of samples.
     pub fn len(&self) -> usize {
@@ -462,6 +473,7 @@ impl<const N: usize> JointPath<N> {
 /// neighbouring `(q, q̇)` and `q̈` linearly interpolated. Before 0 and after
 /// the end, the first/last sample (a path that starts and ends at rest, like
 /// [`Circle`]'s, then holds its end points).
+#[cfg(feature = "alloc")]
 impl<const N: usize> Reference<N> for JointPath<N> {
     fn at(&self, t: f64) -> JointTarget<N> {
         let n = self.len();
@@ -525,7 +537,7 @@ impl<const N: usize> Reference<N> for JointPath<N> {
     }
 }
 
-/// IK along `path` sampled every `opts.dt`, from `seed`.
+/// IK along `path` sampled every `opts.dt`, from `seed` (feature `alloc`).
 ///
 /// Each sample is solved by [`ik::LevenbergMarquardt`] (joint limits inside
 /// the iteration). Sample 0 starts from `seed` (random restarts allowed);
@@ -543,6 +555,7 @@ impl<const N: usize> Reference<N> for JointPath<N> {
 /// # Errors
 /// [`PathError`]: too few joints, IK refusing or not converging, a jump
 /// between samples, a singular Jacobian.
+#[cfg(feature = "alloc")]
 pub fn solve_path<const N: usize, R, P>(
     robot: &R,
     path: &P,

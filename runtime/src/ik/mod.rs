@@ -57,6 +57,8 @@ pub use rng::SplitMix64;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 use symdyn_model::RigidTransform;
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 
 /// How far a target rotation may be from orthonormal (`max |RᵀR − I|`) and its
 /// determinant from 1 before it is refused.

@@ -11,6 +11,8 @@ use super::{
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 use symdyn_model::RigidTransform;
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 
 /// Newton-Raphson IK (lecture tasks 1 and 2): `q ← q + κ J⁺ e`.
 ///

@@ -11,6 +11,8 @@
 use nalgebra::{SMatrix, SVector, Vector6};
 
 use crate::robot::{Jacobian, JointVector};
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 
 /// How `J⁺` in `Δq = κ J⁺ e` is formed.
 #[derive(Debug, Clone, Copy, PartialEq)]
