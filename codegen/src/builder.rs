@@ -32,6 +32,8 @@ pub enum BuildError {
     Io(PathBuf, std::io::Error),
     /// No output directory: not run from a build script and none set.
     NoOutDir,
+    /// A setting of the Builder is out of range: its method and the problem.
+    InvalidSetting(&'static str, String),
 }
 
 impl fmt::Display for BuildError {
@@ -43,6 +45,7 @@ impl fmt::Display for BuildError {
             BuildError::NoOutDir => {
                 write!(f, "OUT_DIR is not set: call out_dir() or run from build.rs")
             }
+            BuildError::InvalidSetting(method, problem) => write!(f, "Builder::{method}: {problem}"),
         }
     }
 }
@@ -59,6 +62,21 @@ impl From<GenerateError> for BuildError {
     fn from(e: GenerateError) -> Self {
         BuildError::Generate(e)
     }
+}
+
+/// The command line's words in a generator or model message, and the
+/// Builder methods that do the same: an error speaks the language of the
+/// interface it came through.
+const CLI_TO_BUILDER: &[(&str, &str)] = &[
+    ("(--tip LINK)", "(Builder::tip(\"LINK\"))"),
+    ("(--kinematics-only)", "(Builder::kinematics_only())"),
+];
+
+/// `problem` with the command line's options replaced by Builder methods.
+fn builder_language(problem: &str) -> String {
+    CLI_TO_BUILDER
+        .iter()
+        .fold(problem.to_string(), |p, (cli, builder)| p.replace(cli, builder))
 }
 
 /// Configures the generation of one robot module.
@@ -156,9 +174,26 @@ impl Builder {
     }
 
     /// Generates without writing.
+    ///
+    /// # Errors
+    /// The model's or the generator's, worded for the Builder (`.tip("LINK")`
+    /// where the command line would say `--tip LINK`), or a setting out of
+    /// range (`max_statements(0)`).
     pub fn generate_source(&self) -> Result<Generated, BuildError> {
-        let model = Model::from_urdf_file(&self.urdf)?;
-        Ok(generate(&model, &self.options)?)
+        if self.options.max_statements == 0 {
+            return Err(BuildError::InvalidSetting(
+                "max_statements",
+                "must be at least 1 (it is the largest function body before splitting)".into(),
+            ));
+        }
+        let model = Model::from_urdf_file(&self.urdf).map_err(|mut e| {
+            e.problem = builder_language(&e.problem);
+            e
+        })?;
+        generate(&model, &self.options).map_err(|mut e| {
+            e.problem = builder_language(&e.problem);
+            BuildError::Generate(e)
+        })
     }
 
     /// Generates and writes `<out_dir>/<module>.rs`; returns its path.

@@ -1,0 +1,52 @@
+//! Errors that come through the Builder speak the Builder's language: a
+//! build script is told to call `.tip("LINK")`, not to pass `--tip LINK`.
+
+use symdyn_codegen::{BuildError, Builder};
+
+fn awkward() -> String {
+    format!(
+        "{}/../generated/robots/awkward.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+#[test]
+fn ambiguous_tip_names_the_builder_method() {
+    let err = Builder::new(awkward()).generate_source().unwrap_err();
+    let text = err.to_string();
+    assert!(matches!(err, BuildError::Generate(_)), "{err:?}");
+    assert!(text.contains("Builder::tip(\"LINK\")"), "{text}");
+    assert!(text.contains("tip_left, tip_right"), "{text}");
+    assert!(!text.contains("--tip"), "{text}");
+}
+
+#[test]
+fn massless_robot_names_kinematics_only_method() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("bare.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="bare"><link name="base"/><link name="a"/>
+           <joint name="j" type="revolute"><parent link="base"/><child link="a"/>
+           <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
+    )
+    .unwrap();
+    let text = Builder::new(&urdf).generate_source().unwrap_err().to_string();
+    assert!(text.contains("Builder::kinematics_only()"), "{text}");
+    assert!(!text.contains("--kinematics-only"), "{text}");
+    // And the Builder method that the message names does work.
+    assert!(Builder::new(&urdf).kinematics_only().generate_source().is_ok());
+}
+
+#[test]
+fn zero_max_statements_is_refused() {
+    let err = Builder::new(awkward())
+        .tip("tip_left")
+        .max_statements(0)
+        .generate_source()
+        .unwrap_err();
+    assert!(
+        err.to_string().starts_with("Builder::max_statements: must be at least 1"),
+        "{err}"
+    );
+}
