@@ -130,8 +130,50 @@ fn simulate_prints_the_steady_state_table() {
     // PD's error matches K⁻¹Δg within a few per cent.
     let dev: f64 = row("PD + ĝ, ĝ = 0.8 g")[2].parse().unwrap();
     assert!(dev < 5.0, "{dev} %");
+    // Every experiment settled in 10 s, and none is flagged.
+    for label in [
+        "PD + ĝ, exact model",
+        "PD + ĝ, ĝ = 0.8 g",
+        "PD + ĝ, 0.5 kg payload",
+        "PID + ĝ, ĝ = 0.8 g",
+        "PID + ĝ, 0.5 kg payload",
+        "computed torque, exact model",
+        "computed torque, 0.5 kg payload",
+    ] {
+        // The last three columns: settle/s, |q̇|∞, saturated.
+        let r = row(label);
+        let settle: f64 = r[r.len() - 3]
+            .parse()
+            .unwrap_or_else(|_| panic!("{label}: settle {r:?}"));
+        assert!(settle > 0.0 && settle < 5.0, "{label}: settle {settle} s");
+    }
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
     for ext in ["png", "svg"] {
         assert!(dir.path().join(format!("errors.{ext}")).exists());
     }
-    assert!(dir.path().join("simulate.csv").exists());
+    // simulate.csv: one column per experiment, named after it.
+    let csv = std::fs::read_to_string(dir.path().join("simulate.csv")).unwrap();
+    assert_eq!(
+        csv.lines().next().unwrap(),
+        "t,pd_exact,pd_scaled_gravity,pd_payload,pid_scaled_gravity,pid_payload,ct_exact,ct_payload"
+    );
+    assert_eq!(csv.lines().count(), 1 + 10_001);
+    // errors.svg: the log axis ends near the data (the largest error is
+    // the 0.1 rad offset's overshoot, below 1 rad), not decades above it.
+    let svg = std::fs::read_to_string(dir.path().join("errors.svg")).unwrap();
+    let exponents: Vec<i32> = svg
+        .split("</text>")
+        .filter_map(|t| t.rsplit('>').next())
+        .filter_map(|t| t.trim().strip_prefix("1e"))
+        .filter_map(|e| e.parse().ok())
+        .collect();
+    assert!(exponents.len() >= 5, "{exponents:?}");
+    assert!(exponents.iter().all(|&e| e <= 0), "y ticks {exponents:?}");
+    // Coinciding curves stay visible: PD, PID and CT drawn in three widths.
+    for w in ["5", "3", "2"] {
+        assert!(
+            svg.contains(&format!("stroke-width=\"{w}\"")),
+            "no width {w}"
+        );
+    }
 }

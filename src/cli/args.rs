@@ -1,4 +1,6 @@
-//! Command-line values and checks shared by `circle` and `simulate`.
+//! Command-line values and checks shared by the commands.
+
+use std::path::Path;
 
 use clap::ValueEnum;
 use symdyn::runtime::simulate::Integrator;
@@ -32,5 +34,95 @@ pub fn check_positive(name: &str, x: f64, allow_zero: bool) -> Result<(), CliErr
         Err(format!("--{name} must be finite and non-negative, got {x}").into())
     } else {
         Err(format!("--{name} must be finite and positive, got {x}").into())
+    }
+}
+
+/// `x` as a person would write it: `4`, `0.001`, `1e9`, `1e-12`.
+pub fn num(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e6).contains(&a) || !a.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The most samples one run (a `circle` lap and its settling time, one
+/// `simulate` experiment) may take: 1000 s at the default 1 ms step. Each
+/// sample is kept for the report, CSV and plots (a few hundred bytes for
+/// `circle`), so the limit bounds the memory at a few hundred MB.
+pub const MAX_SAMPLES: u64 = 1_000_000;
+
+/// The number of samples `k·dt`, `k = 0 ..= round(duration / dt)`, checked
+/// against [`MAX_SAMPLES`] before anything is allocated. `duration` and `dt`
+/// are finite and positive (or zero for `duration`); `what` says which
+/// options set the duration, e.g. `--period 4 s + --settle 0 s`, and
+/// `options` which to shorten.
+pub fn sample_count(duration: f64, dt: f64, what: &str, options: &str) -> Result<usize, CliError> {
+    let n = (duration / dt).round() + 1.0;
+    // Written so that NaN and infinity fail too.
+    if n <= MAX_SAMPLES as f64 {
+        Ok(n as usize)
+    } else {
+        Err(format!(
+            "{what} at --dt {} s needs {n:.3e} samples; the limit is {MAX_SAMPLES} \
+             (1000 s at 1 ms): shorten {options} or lengthen --dt",
+            num(dt)
+        )
+        .into())
+    }
+}
+
+/// Creates the output directory `--out DIR` (before any work, so a bad
+/// path is reported at once), saying so when `DIR` is a file.
+pub fn create_out_dir(dir: &Path, what: &str) -> Result<(), CliError> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(format!(
+            "--out {}: is a file, not a directory; --out names the directory for {what}",
+            dir.display()
+        )
+        .into());
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("--out {}: cannot create the directory: {e}", dir.display()).into())
+}
+
+/// Checks that an output file `path` can be written: its directory exists
+/// and it is not itself a directory. `option` is the flag that named it.
+pub fn check_out_file(path: &Path, option: &str) -> Result<(), CliError> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(format!(
+            "{option} {}: cannot write: directory {} does not exist",
+            path.display(),
+            dir.display()
+        )
+        .into());
+    }
+    if path.is_dir() {
+        return Err(format!(
+            "{option} {}: cannot write: it is a directory; give a file name",
+            path.display()
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// A function name of `--skip LIST`, trimmed, so that
+/// `--skip "christoffel, coriolis_matrix"` works as well as without the space.
+pub fn parse_function(s: &str) -> Result<symdyn::codegen::Function, String> {
+    s.trim().parse()
+}
+
+/// A count that must be at least 1 (`--max-statements`).
+pub fn parse_at_least_one(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(0) => Err("must be at least 1".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(format!("{e}")),
     }
 }

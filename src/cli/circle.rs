@@ -10,6 +10,7 @@
 //! measure both ([`Metrics`]), and report ([`report`]).
 
 use std::f64::consts::PI;
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -19,12 +20,12 @@ use symdyn::generated::{Panda, Ur5e};
 use symdyn::runtime::control::{Reference, ScaledGravity, WithPayload};
 use symdyn::runtime::simulate::{Sample, SimConfig, SimError, Simulator, State};
 use symdyn::runtime::trajectory::{
-    CartesianPath, Circle, JointPath, PathOptions, Plane, pose_error, solve_path,
+    CartesianPath, Circle, JointPath, PathError, PathOptions, Plane, pose_error, solve_path,
 };
 use symdyn::runtime::{Dynamics, JointVector, Kinematics, so3};
 
 use super::CliError;
-use super::args::{IntegratorArg, check_positive};
+use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_count};
 use super::controller::{self, ControllerGains, ControllerKind, Tuning};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
@@ -52,14 +53,15 @@ pub struct CircleArgs {
     /// A URDF file instead (6 or 7 moving joints; generic dynamics, slower).
     #[arg(long)]
     urdf: Option<PathBuf>,
-    /// Tip link of the URDF (default: its single leaf).
-    #[arg(long, requires = "urdf")]
+    /// Tip link (default: the robot's single leaf; a bundled robot with another
+    /// tip than its generated one runs on generic dynamics).
+    #[arg(long)]
     tip: Option<String>,
     /// Controller.
     #[arg(long, value_enum, default_value_t = ControllerKind::Ct)]
     controller: ControllerKind,
     /// Duration of the lap, s.
-    #[arg(long, default_value_t = 4.0)]
+    #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
     period: f64,
     /// Drawing plane.
     #[arg(long, value_enum, default_value_t = PlaneArg::Tool)]
@@ -69,7 +71,7 @@ pub struct CircleArgs {
           default_values_t = [0.4, 0.0, 0.4])]
     center: Vec<f64>,
     /// Circle radius, m.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     radius: f64,
     /// Held tool orientation, ZYZ Euler angles in degrees.
     #[arg(long, num_args = 3, value_names = ["PHI", "THETA", "PSI"], allow_negative_numbers = true,
@@ -82,19 +84,19 @@ pub struct CircleArgs {
     seed: Option<Vec<f64>>,
     /// Controller natural frequency ω, rad/s (Kp = ω², Kd = 2ζω for ct;
     /// scaled by the diagonal of M(q) for pd and pid).
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
     omega: f64,
     /// Controller damping ratio ζ.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     zeta: f64,
     /// Unmodelled payload on the plant's tool frame origin, kg (model mismatch).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     payload: f64,
     /// The controller's gravity model is this factor times the true gravity.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     gravity_scale: f64,
     /// Simulation and sample step, s.
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
     dt: f64,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorArg::Rk4)]
@@ -103,7 +105,7 @@ pub struct CircleArgs {
     #[arg(long)]
     no_torque_limits: bool,
     /// Keep simulating this long after the lap ends, s (holding the end point).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     settle: f64,
     /// Output directory for circle.csv and the plots.
     #[arg(long, default_value = "out/circle")]
@@ -132,22 +134,24 @@ where
     R: Dynamics<N> + Clone,
 {
     let task = Task::from_args(a, info)?;
-    let plan = plan(robot, &task, a.dt, &info.name)?;
+    let plan = plan(robot, &task, a, &info.name)?;
     let run = simulate(robot, info, a, &task.circle, &plan.path)?;
     if let Some(e) = &run.failure {
         return Err(report::failed_run(&a.out, &run.rows, e));
     }
     let metrics = Metrics::measure(robot, &task.circle, &plan.path, &run.rows);
     let written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
-    print!(
-        "{}",
-        report::summary(a, info, &task, &plan, &run, &metrics, &written)
-    );
+    // A closed stdout (`symdyn circle | head`) is an error to return, not a panic.
+    let text = report::summary(a, info, &task, &plan, &run, &metrics, &written);
+    std::io::stdout().write_all(text.as_bytes())?;
     Ok(())
 }
 
 // ---------------------------------------------------------------------------
 // Arguments.
+
+/// The fewest `--dt` steps per lap: fewer draw a polygon, not a circle.
+const MIN_LAP_SAMPLES: usize = 20;
 
 /// The checked drawing task.
 struct Task<const N: usize> {
@@ -175,6 +179,26 @@ impl<const N: usize> Task<N> {
         if a.center.iter().chain(a.zyz.iter()).any(|v| !v.is_finite()) {
             return Err("--center and --zyz must be finite".into());
         }
+        // Sample counts before anything is allocated: a lap that draws a
+        // circle, and no more samples than the limit.
+        let (period, settle) = (num(a.period), num(a.settle));
+        let lap = sample_count(a.period, a.dt, &format!("--period {period} s"), "--period")?;
+        if lap < MIN_LAP_SAMPLES + 1 {
+            return Err(format!(
+                "--period {period} s at --dt {} s is a lap of {lap} samples, which draws no \
+                 circle; a lap needs at least {MIN_LAP_SAMPLES} steps (--period ≥ \
+                 {MIN_LAP_SAMPLES} × --dt)",
+                num(a.dt)
+            )
+            .into());
+        }
+        sample_count(
+            a.period + a.settle,
+            a.dt,
+            &format!("--period {period} s + --settle {settle} s"),
+            "--period or --settle",
+        )?;
+        create_out_dir(&a.out, "circle.csv and the plots")?;
         let seed = match &a.seed {
             Some(v) => joint_vector::<N>(v, "--seed")?,
             None => info.seed,
@@ -220,7 +244,7 @@ struct Plan<const N: usize> {
 fn plan<const N: usize, R>(
     robot: &R,
     task: &Task<N>,
-    dt: f64,
+    a: &CircleArgs,
     name: &str,
 ) -> Result<Plan<N>, CliError>
 where
@@ -228,20 +252,51 @@ where
 {
     let started = Instant::now();
     let opts = PathOptions {
-        dt,
+        dt: a.dt,
         ..PathOptions::default()
     };
     let path = solve_path(robot, &task.circle, &task.seed, &opts).map_err(|e| {
         format!(
-            "IK along the circle failed for {name}: {e}\n\
-             hint: the path must stay reachable, inside the joint limits and away from \
-             singularities; try another --center/--radius/--zyz/--plane or --seed"
+            "IK along the circle failed for {name}: {e}\nhint: {}",
+            path_hint(&e, a, &opts)
         )
     })?;
     Ok(Plan {
         path,
         time: started.elapsed(),
     })
+}
+
+/// What to change when the path fails, naming the options that cause it.
+fn path_hint(e: &PathError, a: &CircleArgs, opts: &PathOptions) -> String {
+    const PLACE: &str = "--center/--radius/--zyz/--plane";
+    match e {
+        PathError::Discontinuous { step, .. } => format!(
+            "the joints move {step:.4} rad in one --dt sample ({:.0} rad/s), more than the \
+             {} rad a sample may move: the circle is too fast for the step; lengthen --period \
+             (now {} s) or shorten --dt (now {} s). If it jumps at low speed, the path meets a \
+             singularity: move it ({PLACE})",
+            step / a.dt,
+            opts.max_joint_step,
+            a.period,
+            a.dt
+        ),
+        PathError::NotConverged { t, .. } if *t == 0.0 => format!(
+            "the circle's first point is not reachable from the seed within the joint limits; \
+             try another {PLACE}, or another --seed"
+        ),
+        PathError::NotConverged { .. } => format!(
+            "the path leaves the reachable workspace or the joint limits part-way; try another \
+             {PLACE}, or --seed for another IK branch"
+        ),
+        PathError::Singular { .. } => {
+            format!("the path passes through a singularity of the arm; move it ({PLACE})")
+        }
+        _ => format!(
+            "the path must stay reachable, inside the joint limits and away from \
+             singularities; try another {PLACE} or --seed"
+        ),
+    }
 }
 
 // ---------------------------------------------------------------------------

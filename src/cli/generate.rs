@@ -12,7 +12,7 @@ use super::{CliError, CoriolisArg, load_model};
 pub struct GenerateArgs {
     /// The URDF file.
     urdf: Option<PathBuf>,
-    /// A bundled robot instead of a file.
+    /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
     /// Tip (end-effector) link; repeat for several tips. Default: the single leaf.
@@ -32,14 +32,15 @@ pub struct GenerateArgs {
     #[arg(long)]
     kinematics_only: bool,
     /// Functions not to emit, comma-separated (e.g. `christoffel,coriolis_matrix`).
-    #[arg(long, value_delimiter = ',', value_name = "FUNCTION")]
+    #[arg(long, value_delimiter = ',', value_name = "FUNCTION", value_parser = super::args::parse_function)]
     skip: Vec<Function>,
     /// How to form the Coriolis matrix: from the Christoffel symbols (O(n³)
     /// expressions) or from the momentum M q̇ (O(n²), for long chains).
     #[arg(long, value_enum, default_value_t = CoriolisArg::Christoffel)]
     coriolis: CoriolisArg,
-    /// Split emitted functions above this many statements.
-    #[arg(long, default_value_t = Options::default().max_statements)]
+    /// Split emitted functions above this many statements (at least 1).
+    #[arg(long, default_value_t = Options::default().max_statements,
+          value_parser = super::args::parse_at_least_one)]
     max_statements: usize,
     /// Output file (default: stdout). Written atomically.
     #[arg(short, long)]
@@ -55,7 +56,7 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
         tips: a.tips,
         no_std: a.no_std,
         dynamics: !a.kinematics_only,
-        max_statements: a.max_statements.max(1),
+        max_statements: a.max_statements,
         skip: a.skip,
         coriolis: a.coriolis.into(),
         ..Options::default()
@@ -101,7 +102,8 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
                 let _ = std::fs::remove_file(&tmp);
                 format!("{}: cannot write: {e}", path.display())
             })?;
-            eprintln!(
+            let _ = writeln!(
+                std::io::stderr(),
                 "wrote {} ({} DoF, {} functions, {} lines)",
                 path.display(),
                 generated.dof,

@@ -7,13 +7,14 @@ use clap::{Args, ValueEnum};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use serde::Serialize;
-use symdyn::generated::{Awkward, Panda, Planar2r, Ur5e};
+use symdyn::generated::{Awkward, Panda, Planar2r, Ur5e, awkward, panda, planar2r, ur5e};
 use symdyn::runtime::ik::{
     IkSolution, IkSolver, JointLimits, LevenbergMarquardt, NewtonRaphson, OrientationError,
     PseudoInverse, Solver, Tolerances,
 };
 use symdyn::runtime::{GenericRobot, JointVector, Kinematics, RigidTransform, so3};
 
+use super::args::{check_out_file, check_positive};
 use super::{CliError, load_model};
 
 /// Orientation error of the Newton-Raphson solvers.
@@ -48,7 +49,9 @@ pub struct IkArgs {
     /// A URDF file (any robot up to 16 DoF).
     #[arg(long)]
     urdf: Option<PathBuf>,
-    /// Tip link (with --urdf, or to pick a bundled tree's tip); default: the single leaf.
+    /// Tip link; default: the robot's single leaf (a robot with several, such
+    /// as awkward, needs it). A bundled robot with another tip than its
+    /// generated one is solved on generic kinematics.
     #[arg(long)]
     tip: Option<String>,
     /// Target pose "x y z φ θ ψ": position in metres, ZYZ Euler angles in degrees.
@@ -74,20 +77,20 @@ pub struct IkArgs {
     /// Solver.
     #[arg(long, value_enum, default_value_t = SolverKind::Lm)]
     solver: SolverKind,
-    /// Newton-Raphson step size κ (the lecture uses 0.1).
-    #[arg(long, default_value_t = 1.0)]
+    /// Newton-Raphson step size κ, in (0, 2] (the lecture uses 0.1).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     kappa: f64,
-    /// Damping λ of --solver dls.
-    #[arg(long, default_value_t = 1e-3)]
+    /// Damping λ of --solver dls, positive.
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
     lambda: f64,
-    /// Position tolerance, m.
-    #[arg(long, default_value_t = 1e-6)]
+    /// Position tolerance, m, positive.
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     pos_tol: f64,
-    /// Orientation tolerance, rad.
-    #[arg(long, default_value_t = 1e-6)]
+    /// Orientation tolerance, rad, positive.
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     rot_tol: f64,
-    /// Iteration limit (per attempt for LM).
-    #[arg(long)]
+    /// Iteration limit, 1 to 1000000 (per attempt for LM).
+    #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1_000_000))]
     max_iterations: Option<usize>,
     /// Print the single-target result as JSON.
     #[arg(long)]
@@ -95,6 +98,26 @@ pub struct IkArgs {
 }
 
 impl IkArgs {
+    /// Checks the solver settings, naming the option at fault.
+    fn check(&self) -> Result<(), CliError> {
+        if !(self.kappa > 0.0 && self.kappa <= 2.0) {
+            return Err(format!(
+                "--kappa must be in (0, 2] (the step q ← q + κ J⁺ e diverges beyond 2), got {}",
+                self.kappa
+            )
+            .into());
+        }
+        check_positive("lambda", self.lambda, false)?;
+        // A zero tolerance can only be met in exact arithmetic: the solver
+        // would always run to its iteration limit and report failure.
+        check_positive("pos-tol", self.pos_tol, false)?;
+        check_positive("rot-tol", self.rot_tol, false)?;
+        if let Some(out) = &self.out {
+            check_out_file(out, "--out")?;
+        }
+        Ok(())
+    }
+
     fn solver(&self) -> Solver {
         let tolerances = Tolerances {
             position: self.pos_tol,
@@ -167,6 +190,7 @@ fn default_seed<const N: usize>(robot: &impl Kinematics<N>) -> JointVector<N> {
 
 #[derive(Serialize)]
 struct Report<'a> {
+    tip: &'a str,
     converged: bool,
     iterations: usize,
     restarts: usize,
@@ -180,6 +204,7 @@ struct Report<'a> {
 
 fn single<const N: usize, R: Kinematics<N>>(
     robot: &R,
+    tip: &str,
     a: &IkArgs,
     target_text: &str,
 ) -> Result<(), CliError> {
@@ -210,6 +235,7 @@ fn single<const N: usize, R: Kinematics<N>>(
     let elapsed = started.elapsed();
     let names = robot.joint_names();
     let report = Report {
+        tip,
         converged: sol.converged,
         iterations: sol.iterations,
         restarts: sol.restarts,
@@ -220,10 +246,14 @@ fn single<const N: usize, R: Kinematics<N>>(
         joints: names.iter().copied().zip(sol.q.iter().copied()).collect(),
         pose: robot.fk(&sol.q).to_homogeneous(),
     };
+    // Written in one piece; a closed stdout is an error to return, not a panic.
+    let mut text = String::new();
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        text = serde_json::to_string_pretty(&report)? + "\n";
     } else {
-        println!(
+        use std::fmt::Write as _;
+        let _ = writeln!(
+            text,
             "{} after {} iterations ({} restarts) in {:.1} µs",
             if sol.converged {
                 "converged"
@@ -234,21 +264,27 @@ fn single<const N: usize, R: Kinematics<N>>(
             sol.restarts,
             elapsed.as_secs_f64() * 1e6
         );
-        println!("position error     {:.3e} m", sol.position_error);
-        println!("orientation error  {:.3e} rad", sol.orientation_error);
+        let _ = writeln!(text, "tip link           {tip}");
+        let _ = writeln!(text, "position error     {:.3e} m", sol.position_error);
+        let _ = writeln!(text, "orientation error  {:.3e} rad", sol.orientation_error);
         if sol.singular_iterations > 0 {
-            println!(
+            let _ = writeln!(
+                text,
                 "ZYZ singular steps {} (switched to the so(3) error there)",
                 sol.singular_iterations
             );
         }
         if sol.seed_clamped {
-            println!("note: the seed was outside the joint limits and was moved inside");
+            let _ = writeln!(
+                text,
+                "note: the seed was outside the joint limits and was moved inside"
+            );
         }
         for (name, v) in &report.joints {
-            println!("  {name:<28} {v:>12.6}");
+            let _ = writeln!(text, "  {name:<28} {v:>12.6}");
         }
     }
+    std::io::stdout().write_all(text.as_bytes())?;
     if sol.converged {
         Ok(())
     } else {
@@ -297,6 +333,7 @@ fn read_rows<const N: usize, R: Kinematics<N>>(
     }
     let default = default_seed(robot);
     let mut rows = Vec::new();
+    let mut normalised = Normalised::default();
     for record in reader.records() {
         let record = record.map_err(|e| {
             let line = e.position().map(|p| p.line()).unwrap_or(0);
@@ -316,12 +353,20 @@ fn read_rows<const N: usize, R: Kinematics<N>>(
             v.push(x);
         }
         let quat = Quaternion::new(v[3], v[4], v[5], v[6]);
-        if (quat.norm() - 1.0).abs() > 1e-6 {
+        let off = (quat.norm() - 1.0).abs();
+        if !(off <= QUATERNION_NORM_TOLERANCE) {
             return Err(format!(
-                "{file}: line {line}: quaternion (qw,qx,qy,qz) has norm {}, not 1",
+                "{file}: line {line}: quaternion (qw,qx,qy,qz) has norm {}, more than \
+                 {QUATERNION_NORM_TOLERANCE:e} from 1; write a unit quaternion",
                 quat.norm()
             )
             .into());
+        }
+        if off > 0.0 {
+            normalised.count += 1;
+            if off > normalised.worst.0 {
+                normalised.worst = (off, line);
+            }
         }
         let rotation = UnitQuaternion::from_quaternion(quat)
             .to_rotation_matrix()
@@ -340,8 +385,36 @@ fn read_rows<const N: usize, R: Kinematics<N>>(
             seed,
         });
     }
+    if normalised.count > 0 {
+        let _ = writeln!(
+            std::io::stderr(),
+            "warning: {file}: {} of {} quaternions were not of unit norm (within {:e}; \
+             largest deviation {:.2e}, line {}) and were normalised",
+            normalised.count,
+            rows.len(),
+            QUATERNION_NORM_TOLERANCE,
+            normalised.worst.0,
+            normalised.worst.1
+        );
+    }
     Ok(rows)
 }
+
+/// How far from 1 a batch quaternion's norm may be: it is then normalised
+/// (tf tools print 4 digits: `0.7071,0,0.7071,0` has norm 0.99999); beyond,
+/// the row is refused.
+pub const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
+
+/// The quaternions of a batch that were normalised.
+#[derive(Default)]
+struct Normalised {
+    count: usize,
+    /// The largest `|‖q‖ − 1|` and its line.
+    worst: (f64, u64),
+}
+
+/// How many failed lines a batch lists before it summarises.
+const LISTED_FAILURES: usize = 10;
 
 fn batch<const N: usize, R: Kinematics<N> + Sync>(
     robot: &R,
@@ -373,7 +446,8 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
             .unwrap_or_default()
     ));
     let write = || -> Result<(), CliError> {
-        let mut w = csv::Writer::from_path(&tmp)?;
+        let mut w = csv::Writer::from_path(&tmp)
+            .map_err(|e| format!("{}: cannot write {}: {e}", out.display(), tmp.display()))?;
         let mut header = vec!["converged", "iterations", "pos_err", "rot_err"];
         header.extend(robot.joint_names());
         w.write_record(&header)?;
@@ -403,25 +477,28 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
         .map(|(row, _)| row.line)
         .collect();
     let mut err = std::io::stderr().lock();
+    let listed: Vec<String> = failed
+        .iter()
+        .take(LISTED_FAILURES)
+        .map(|l| l.to_string())
+        .collect();
+    let lines = match failed.len() {
+        0 => String::new(),
+        n if n <= LISTED_FAILURES => format!(" (lines {})", listed.join(", ")),
+        n => format!(
+            " (lines {} and {} more; the converged column of {} marks every one)",
+            listed.join(", "),
+            n - LISTED_FAILURES,
+            out.display()
+        ),
+    };
     writeln!(
         err,
-        "{} targets in {:.3} s: {} converged, {} did not{}",
+        "{} targets in {:.3} s: {} converged, {} did not{lines}",
         rows.len(),
         elapsed.as_secs_f64(),
         rows.len() - failed.len(),
         failed.len(),
-        if failed.is_empty() {
-            String::new()
-        } else {
-            format!(
-                " (lines {})",
-                failed
-                    .iter()
-                    .map(|l| l.to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        }
     )?;
     writeln!(err, "wrote {}", out.display())?;
     Ok(())
@@ -429,29 +506,39 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
 
 fn with_robot<const N: usize, R: Kinematics<N> + Sync>(
     robot: &R,
+    tip: &str,
     a: &IkArgs,
 ) -> Result<(), CliError> {
     match (&a.target, &a.targets, &a.out) {
-        (Some(t), None, _) => single(robot, a, t),
+        (Some(t), None, _) => single(robot, tip, a, t),
         (None, Some(input), Some(out)) => batch(robot, a, input, out),
         _ => Err("give --target \"x y z φ θ ψ\", or --targets IN.csv --out OUT.csv".into()),
     }
 }
 
 pub fn run(a: IkArgs) -> Result<(), CliError> {
-    // Bundled robots use their generated code; their own tip unless --tip names another.
-    match (a.robot.as_deref(), a.tip.as_deref()) {
-        (Some("ur5e"), None) => return with_robot(&Ur5e, &a),
-        (Some("panda"), None) => return with_robot(&Panda, &a),
-        (Some("planar2r"), None) => return with_robot(&Planar2r, &a),
-        (Some("awkward"), None | Some("tip_left")) => return with_robot(&Awkward, &a),
+    a.check()?;
+    let model = load_model(a.robot.as_deref(), a.urdf.as_deref())?;
+    // The tip: named, or the single leaf; several leaves and none named is an
+    // error listing them, as in every command.
+    let tip = model.tip(a.tip.as_deref())?.link.clone();
+    // A bundled robot with its generated tip runs on its generated code.
+    let generated = |tips: &[&str]| tips.first() == Some(&tip.as_str());
+    match a.robot.as_deref() {
+        Some("ur5e") if generated(&ur5e::TIP_LINKS) => return with_robot(&Ur5e, &tip, &a),
+        Some("panda") if generated(&panda::TIP_LINKS) => return with_robot(&Panda, &tip, &a),
+        Some("planar2r") if generated(&planar2r::TIP_LINKS) => {
+            return with_robot(&Planar2r, &tip, &a);
+        }
+        Some("awkward") if generated(&awkward::TIP_LINKS) => {
+            return with_robot(&Awkward, &tip, &a);
+        }
         _ => {}
     }
-    let model = load_model(a.robot.as_deref(), a.urdf.as_deref())?;
     macro_rules! generic {
         ($($n:literal)*) => {
             match model.dof() {
-                $($n => with_robot(&GenericRobot::<$n>::new(model, a.tip.as_deref())?, &a),)*
+                $($n => with_robot(&GenericRobot::<$n>::new(model, Some(&tip))?, &tip, &a),)*
                 n => Err(format!("{}: robot has {n} DoF; symdyn ik handles 1 to 16", model.source).into()),
             }
         };

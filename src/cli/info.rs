@@ -12,7 +12,7 @@ use super::{CliError, CoriolisArg, load_model};
 pub struct InfoArgs {
     /// The URDF file.
     urdf: Option<PathBuf>,
-    /// A bundled robot instead of a file.
+    /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
     /// Tip link(s) for the kinematics counts. Default: the single leaf.

@@ -8,6 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+pub use plotters::chart::SeriesLabelPosition;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -37,8 +38,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Line colour.
     pub color: RGBColor,
-    /// Dashed instead of solid.
-    pub dashed: bool,
+    /// Dashed instead of solid: (dash, gap) lengths in pixels.
+    pub dash: Option<(u32, u32)>,
     /// Line width, pixels.
     pub width: u32,
 }
@@ -50,14 +51,19 @@ impl Series {
             label: label.into(),
             points,
             color,
-            dashed: false,
+            dash: None,
             width: 2,
         }
     }
 
     /// Makes the curve dashed.
-    pub fn dashed(mut self) -> Self {
-        self.dashed = true;
+    pub fn dashed(self) -> Self {
+        self.dash(8, 5)
+    }
+
+    /// Makes the curve dashed with `dash` pixels drawn, `gap` left out.
+    pub fn dash(mut self, dash: u32, gap: u32) -> Self {
+        self.dash = Some((dash, gap));
         self
     }
 
@@ -81,6 +87,14 @@ pub struct LinePlot {
     pub series: Vec<Series>,
     /// Logarithmic y axis (values ≤ 0 are raised to the smallest positive one).
     pub log_y: bool,
+    /// Values below this are drawn at it, and the y axis starts there at the
+    /// lowest (for a log axis over data that falls to rounding noise).
+    pub y_floor: Option<f64>,
+    /// Head room above the data for the legend (default true); off when the
+    /// curves leave the upper right free anyway (errors decaying over time).
+    pub legend_room: bool,
+    /// Where the legend goes (default upper right).
+    pub legend_position: SeriesLabelPosition,
     /// Same scale on both axes (for drawing a path in a plane).
     pub equal_aspect: bool,
     /// Canvas size, pixels.
@@ -100,6 +114,9 @@ impl LinePlot {
             y_label: y_label.into(),
             series: Vec::new(),
             log_y: false,
+            y_floor: None,
+            legend_room: true,
+            legend_position: SeriesLabelPosition::UpperRight,
             equal_aspect: false,
             size: (1000, 600),
         }
@@ -136,7 +153,9 @@ impl LinePlot {
             f64::INFINITY,
             f64::NEG_INFINITY,
         );
+        let floor = self.y_floor.unwrap_or(f64::NEG_INFINITY);
         for &(x, y) in pts {
+            let y = y.max(floor);
             if x.is_finite() && y.is_finite() && (!self.log_y || y > 0.0) {
                 x0 = x0.min(x);
                 x1 = x1.max(x);
@@ -165,7 +184,11 @@ impl LinePlot {
         }
         // Head room above the data for the legend (upper right), so it hides
         // no curve: a line per series, ~5 % of the height each.
-        let head = 0.08 + 0.055 * self.series.len() as f64;
+        let head = if self.legend_room {
+            0.08 + 0.055 * self.series.len() as f64
+        } else {
+            0.05
+        };
         if self.log_y {
             let (l0, l1) = (y0.log10(), y1.log10());
             let span = l1 - l0;
@@ -212,16 +235,17 @@ impl LinePlot {
                     .map_err(err)?;
                 for s in &self.series {
                     let style = s.color.stroke_width(s.width);
-                    let floor = if self.log_y { y0 } else { f64::NEG_INFINITY };
+                    let floor = if self.log_y { y0 } else { f64::NEG_INFINITY }
+                        .max(self.y_floor.unwrap_or(f64::NEG_INFINITY));
                     let pts: Vec<(f64, f64)> =
                         s.points.iter().map(|&(x, y)| (x, y.max(floor))).collect();
                     let color = s.color;
                     let legend = move |(x, y): (i32, i32)| {
                         PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                     };
-                    if s.dashed {
+                    if let Some((dash, gap)) = s.dash {
                         $chart
-                            .draw_series(DashedLineSeries::new(pts, 8, 5, style))
+                            .draw_series(DashedLineSeries::new(pts, dash, gap, style))
                             .map_err(err)?
                             .label(s.label.as_str())
                             .legend(legend);
@@ -236,7 +260,7 @@ impl LinePlot {
                 if self.series.iter().any(|s| !s.label.is_empty()) {
                     $chart
                         .configure_series_labels()
-                        .position(SeriesLabelPosition::UpperRight)
+                        .position(self.legend_position.clone())
                         .label_font(("sans-serif", 15))
                         .background_style(WHITE.mix(0.85))
                         .border_style(RGBColor(160, 160, 160))

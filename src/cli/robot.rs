@@ -14,6 +14,8 @@ use super::{CliError, load_model};
 pub struct RobotInfo<const N: usize> {
     /// Display name.
     pub name: String,
+    /// The tip link (named by `--tip`, or the single leaf).
+    pub tip: String,
     /// Effort limits from the URDF (`inf` where none is given).
     pub effort: JointVector<N>,
     /// Default IK seed.
@@ -23,7 +25,7 @@ pub struct RobotInfo<const N: usize> {
 impl<const N: usize> RobotInfo<N> {
     /// The name and effort limits of `model`; the seed is `seed`, or the
     /// middle of each joint's range (0 where a limit is missing).
-    fn from_model(model: &Model, seed: Option<[f64; N]>) -> Self {
+    fn from_model(model: &Model, tip: &str, seed: Option<[f64; N]>) -> Self {
         let effort = JointVector::from_fn(|i, _| {
             let e = model.joints[i].effort_limit;
             if e.is_finite() && e > 0.0 {
@@ -44,6 +46,7 @@ impl<const N: usize> RobotInfo<N> {
         });
         Self {
             name: model.name.clone(),
+            tip: tip.to_string(),
             effort,
             seed,
         }
@@ -76,49 +79,54 @@ pub const PANDA_READY: [f64; 7] = [
     PI / 4.0,
 ];
 
-/// Picks the robot: a bundled one with generated dynamics, or a 6/7-DoF URDF.
+/// Picks the robot: a bundled one with generated dynamics, or a 6/7-DoF URDF
+/// (or a bundled robot with another `--tip` than its generated one) with
+/// generic dynamics. An unknown tip, or none on a robot with several leaves,
+/// is an error naming the candidates, as in every command.
 pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Selected, CliError> {
-    if let Some(path) = urdf {
-        let model = Model::from_urdf_file(path)?;
-        return match model.dof() {
-            6 => {
-                let i = RobotInfo::<6>::from_model(&model, None);
-                Ok(Selected::Generic6(
-                    Box::new(GenericRobot::new(model, tip)?),
-                    i,
-                ))
-            }
-            7 => {
-                let i = RobotInfo::<7>::from_model(&model, None);
-                Ok(Selected::Generic7(
-                    Box::new(GenericRobot::new(model, tip)?),
-                    i,
-                ))
-            }
-            n => Err(format!(
-                "{} has {n} moving joints; this command needs a 6- or 7-DoF arm",
-                path.display()
-            )
-            .into()),
-        };
-    }
-    let model = load_model(Some(robot), None)?;
-    match robot {
-        "ur5e" => Ok(Selected::Ur5e(RobotInfo::from_model(
-            &model,
-            Some(UR5E_IK_SEED),
-        ))),
-        "panda" => Ok(Selected::Panda(RobotInfo::from_model(
-            &model,
-            Some(PANDA_READY),
-        ))),
-        other => Err(format!(
-            "robot \"{other}\" has {} moving joints; this command needs a 6- or 7-DoF arm \
-             (bundled: ur5e, panda; or --urdf FILE)",
-            model.dof()
+    let (model, generated_tip) = match urdf {
+        Some(path) => (Model::from_urdf_file(path)?, None),
+        None => {
+            let model = load_model(Some(robot), None)?;
+            let generated = match robot {
+                "ur5e" => Some(symdyn::generated::ur5e::TIP_LINKS[0]),
+                "panda" => Some(symdyn::generated::panda::TIP_LINKS[0]),
+                _ => {
+                    return Err(format!(
+                        "robot \"{robot}\" has {} moving joints; this command needs a 6- or 7-DoF arm \
+                         (bundled: ur5e, panda; or --urdf FILE)",
+                        model.dof()
+                    )
+                    .into());
+                }
+            };
+            (model, generated)
+        }
+    };
+    let n = model.dof();
+    if n != 6 && n != 7 {
+        return Err(format!(
+            "{} has {n} moving joints; this command needs a 6- or 7-DoF arm",
+            model.source
         )
-        .into()),
+        .into());
     }
+    let tip = model.tip(tip)?.link.clone();
+    if generated_tip == Some(tip.as_str()) {
+        return Ok(match robot {
+            "ur5e" => Selected::Ur5e(RobotInfo::from_model(&model, &tip, Some(UR5E_IK_SEED))),
+            _ => Selected::Panda(RobotInfo::from_model(&model, &tip, Some(PANDA_READY))),
+        });
+    }
+    // A bundled robot keeps its seed with another tip.
+    let bundled = urdf.is_none();
+    Ok(if n == 6 {
+        let i = RobotInfo::<6>::from_model(&model, &tip, bundled.then_some(UR5E_IK_SEED));
+        Selected::Generic6(Box::new(GenericRobot::new(model, Some(&tip))?), i)
+    } else {
+        let i = RobotInfo::<7>::from_model(&model, &tip, bundled.then_some(PANDA_READY));
+        Selected::Generic7(Box::new(GenericRobot::new(model, Some(&tip))?), i)
+    })
 }
 
 /// Parses a per-joint vector given on the command line.

@@ -11,6 +11,7 @@
 //! [`EXPERIMENTS`] ([`Trace`]), measure it against its prediction
 //! ([`Outcome`]), and report ([`report`]).
 
+use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
@@ -22,7 +23,7 @@ use symdyn::runtime::simulate::{SimConfig, Simulator, State};
 use symdyn::runtime::{Dynamics, JointVector};
 
 use super::CliError;
-use super::args::{IntegratorArg, check_positive};
+use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_count};
 use super::controller::{self, ControllerGains, ControllerKind, Tuning};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
@@ -37,8 +38,9 @@ pub struct SimulateArgs {
     /// A URDF file instead (6 or 7 moving joints; generic dynamics).
     #[arg(long)]
     urdf: Option<PathBuf>,
-    /// Tip link of the URDF (default: its single leaf).
-    #[arg(long, requires = "urdf")]
+    /// Tip link, where the payload sits (default: the robot's single leaf; a
+    /// bundled robot with another tip than its generated one runs on generic dynamics).
+    #[arg(long)]
     tip: Option<String>,
     /// The pose to hold, one value per joint (rad). Default: shoulder raised,
     /// elbow bent (UR5e [0, −1, 1.2, −0.5, 1.2, 0]; Panda
@@ -49,26 +51,26 @@ pub struct SimulateArgs {
     #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     offset: f64,
     /// Simulated time per experiment, s.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
     duration: f64,
     /// Natural frequency ω, rad/s (PD/PID: Kp_i = M_ii ω², Kd_i = 2ζ M_ii ω;
     /// CT: Kp = ω², Kd = 2ζω).
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
     omega: f64,
     /// Damping ratio ζ.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     zeta: f64,
-    /// PID integral gain in units of M_ii ω³.
-    #[arg(long, default_value_t = 0.25)]
+    /// PID integral gain in units of M_ii ω³ (0: PID is PD).
+    #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     ki: f64,
     /// The imperfect model's gravity factor (ĝ = α g).
-    #[arg(long, default_value_t = 0.8)]
+    #[arg(long, default_value_t = 0.8, allow_negative_numbers = true)]
     gravity_scale: f64,
     /// The unmodelled payload at the tool origin, kg.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
     payload: f64,
     /// Simulation step, s.
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
     dt: f64,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorArg::Rk4)]
@@ -111,7 +113,13 @@ where
     let setup = Setup::from_args(robot, info, default_hold, a)?;
     let outcomes = run_experiments(robot, &setup, a)?;
     let written = report::write_files(a, &info.name, &outcomes)?;
-    print!("{}", report::summary(a, info, &setup, &outcomes, &written));
+    // A closed stdout (`symdyn simulate | head`) is an error to return, not a panic.
+    let text = report::summary(a, info, &setup, &outcomes, &written);
+    std::io::stdout().write_all(text.as_bytes())?;
+    let mut err = std::io::stderr().lock();
+    for w in report::warnings(a, &outcomes) {
+        let _ = writeln!(err, "warning: {w}");
+    }
     Ok(())
 }
 
@@ -141,12 +149,28 @@ impl<const N: usize> Setup<N> {
         check_positive("duration", a.duration, false)?;
         check_positive("omega", a.omega, false)?;
         check_positive("zeta", a.zeta, false)?;
-        check_positive("ki", a.ki, false)?;
+        check_positive("ki", a.ki, true)?;
         check_positive("payload", a.payload, true)?;
         check_positive("dt", a.dt, false)?;
         if !(a.gravity_scale.is_finite() && a.offset.is_finite()) {
             return Err("--gravity-scale and --offset must be finite".into());
         }
+        // Before anything is allocated: at least one step, at most the limit.
+        let samples = sample_count(
+            a.duration,
+            a.dt,
+            &format!("--duration {} s", num(a.duration)),
+            "--duration",
+        )?;
+        if samples < 2 {
+            return Err(format!(
+                "--duration {} s is less than one --dt {} s step",
+                num(a.duration),
+                num(a.dt)
+            )
+            .into());
+        }
+        create_out_dir(&a.out, "simulate.csv and the plot")?;
         let hold = match (&a.hold, default_hold) {
             (Some(v), _) => joint_vector::<N>(v, "--hold")?,
             (None, Some(h)) => JointVector::from(h),
@@ -170,7 +194,7 @@ impl<const N: usize> Setup<N> {
                 torque_limit: (!a.no_torque_limits).then_some(info.effort),
                 ..SimConfig::default()
             },
-            samples: (a.duration / a.dt).round() as usize + 1,
+            samples,
         })
     }
 }
@@ -225,6 +249,21 @@ impl Experiment {
         };
         format!("{law}, {mismatch}")
     }
+
+    /// The experiment's column in simulate.csv, e.g. `pd_payload`.
+    fn key(self) -> &'static str {
+        match (self.law, self.mismatch) {
+            (ControllerKind::Pd, Mismatch::None) => "pd_exact",
+            (ControllerKind::Pd, Mismatch::Scale) => "pd_scaled_gravity",
+            (ControllerKind::Pd, Mismatch::Payload) => "pd_payload",
+            (ControllerKind::Pid, Mismatch::None) => "pid_exact",
+            (ControllerKind::Pid, Mismatch::Scale) => "pid_scaled_gravity",
+            (ControllerKind::Pid, Mismatch::Payload) => "pid_payload",
+            (ControllerKind::Ct, Mismatch::None) => "ct_exact",
+            (ControllerKind::Ct, Mismatch::Scale) => "ct_scaled_gravity",
+            (ControllerKind::Ct, Mismatch::Payload) => "ct_payload",
+        }
+    }
 }
 
 /// The simulated plant and the controller's model of it.
@@ -270,7 +309,7 @@ where
         let trace = simulate(&rig, experiment.law, setup, &label, a.duration, |done| {
             progress.update(n * setup.samples + done)
         })?;
-        outcomes.push(Outcome::measure(label, predicted, trace, setup, a.offset));
+        outcomes.push(Outcome::measure(*experiment, a, predicted, trace, setup));
     }
     progress.finish();
     Ok(outcomes)
@@ -358,13 +397,21 @@ where
 /// An experiment's result against its prediction.
 struct Outcome<const N: usize> {
     label: String,
+    /// The experiment's simulate.csv column.
+    key: &'static str,
     /// Final error `q_d − q`.
     e_final: JointVector<N>,
     predicted: JointVector<N>,
     /// Final `|q̇|∞`.
     qd_final: f64,
-    /// Settling time, s.
-    settle: f64,
+    /// Settling time, s; `None` when the run ended before the error settled.
+    settle: Option<f64>,
+    /// Largest `|q_d − q|∞` of the run.
+    peak: f64,
+    /// The error grew instead of decaying (to more than twice the larger of
+    /// the initial offset and the predicted steady-state error), or it never
+    /// settled while the torque limits cut most commands.
+    unstable: bool,
     /// (t, |e|∞) every sample.
     history: Vec<(f64, f64)>,
     saturated: usize,
@@ -372,29 +419,48 @@ struct Outcome<const N: usize> {
 
 impl<const N: usize> Outcome<N> {
     fn measure(
-        label: String,
+        experiment: Experiment,
+        a: &SimulateArgs,
         predicted: JointVector<N>,
         trace: Trace<N>,
         setup: &Setup<N>,
-        offset: f64,
     ) -> Self {
         let e_final = setup.hold - trace.end.q;
         let ef = e_final.amax();
-        // Settling time: the last time |e|∞ was more than 1 % of the initial
-        // offset away from its final value.
-        let band = 0.01 * offset.abs().max(1e-12);
-        let settle = trace
+        let qd_final = trace.end.qd.amax();
+        let peak = trace.history.iter().map(|h| h.1).fold(0.0, f64::max);
+
+        // Settling: the last time |e|∞ was more than 1 % of the initial
+        // offset away from its final value. The error has settled when it
+        // then stayed within that band for at least five time constants
+        // (5/ω) and the arm has come to rest (|q̇|∞ ≤ ω · band, the speed
+        // of an error one band wide decaying at rate ω).
+        let band = 0.01 * a.offset.abs().max(1e-12);
+        let last_out = trace
             .history
             .iter()
             .rev()
             .find(|(_, e)| (e - ef).abs() > band)
             .map_or(0.0, |(t, _)| *t);
+        let end = trace.history.last().map_or(0.0, |h| h.0);
+        let at_rest = end - last_out >= 5.0 / a.omega && qd_final <= a.omega * band;
+        // Unstable: the error grew (to more than twice the larger of the
+        // offset and the prediction), or, in a run long enough to settle
+        // (5/ω), it never settled while the torque limits cut the command in
+        // most samples (a limit cycle; a short run is all initial transient).
+        let grew = !(peak <= 2.0 * a.offset.abs().max(predicted.amax()));
+        let cycling = end >= 5.0 / a.omega && 2 * trace.saturated > trace.history.len() && !at_rest;
+        let unstable = grew || cycling;
+        let settled = !unstable && at_rest;
         Self {
-            label,
+            label: experiment.label(a),
+            key: experiment.key(),
             e_final,
             predicted,
-            qd_final: trace.end.qd.amax(),
-            settle,
+            qd_final,
+            settle: settled.then_some(last_out),
+            peak,
+            unstable,
             history: trace.history,
             saturated: trace.saturated,
         }

@@ -66,7 +66,13 @@ pub(super) fn summary<const N: usize>(
     written: &[PathBuf],
 ) -> String {
     let mut out = String::new();
-    setup(&mut out, a, &info.name, task, run.rows.len());
+    setup(
+        &mut out,
+        a,
+        &format!("{} (tip {})", info.name, info.tip),
+        task,
+        run.rows.len(),
+    );
     let _ = writeln!(out);
     path_table(&mut out, &metrics.path);
     let _ = writeln!(out);

@@ -7,7 +7,7 @@ use symdyn::runtime::simulate::Integrator;
 
 use super::{Outcome, RobotInfo, Setup, SimulateArgs};
 use crate::cli::CliError;
-use crate::cli::plot::{LinePlot, PALETTE, Series};
+use crate::cli::plot::{LinePlot, PALETTE, Series, SeriesLabelPosition};
 
 /// Writes simulate.csv and, unless `--no-plots`, the plot; returns their paths.
 pub(super) fn write_files<const N: usize>(
@@ -15,8 +15,6 @@ pub(super) fn write_files<const N: usize>(
     name: &str,
     outcomes: &[Outcome<N>],
 ) -> Result<Vec<PathBuf>, CliError> {
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let csv = a.out.join("simulate.csv");
     write_csv(&csv, outcomes)?;
     let mut written = vec![csv];
@@ -26,11 +24,12 @@ pub(super) fn write_files<const N: usize>(
     Ok(written)
 }
 
-/// `t` and every experiment's `|q_d − q|∞`, one row per sample.
+/// `t` and every experiment's `|q_d − q|∞` (rad) in a column named after
+/// it (`pd_exact`, `pd_scaled_gravity`, ...), one row per sample.
 fn write_csv<const N: usize>(path: &Path, outcomes: &[Outcome<N>]) -> Result<(), CliError> {
     let mut s = String::from("t");
-    for i in 0..outcomes.len() {
-        let _ = write!(s, ",e{}", i + 1);
+    for o in outcomes {
+        let _ = write!(s, ",{}", o.key);
     }
     s.push('\n');
     for k in 0..outcomes[0].history.len() {
@@ -56,20 +55,27 @@ fn plot<const N: usize>(
         "|q_d − q|∞ [rad]",
     );
     plot.log_y = true;
+    // Errors decay from the offset to a steady state near the top or to
+    // rounding noise at the bottom: the legend goes in the empty middle
+    // right. Below nine decades under the peak is numerically zero (an exact
+    // model's error falls to 1e-16), so the axis stops there.
+    plot.legend_room = false;
+    plot.legend_position = SeriesLabelPosition::MiddleRight;
+    let peak = outcomes.iter().map(|o| o.peak).fold(0.0, f64::max);
+    plot.y_floor = Some((peak * 1e-9).max(1e-300));
     for (i, o) in outcomes.iter().enumerate() {
         // 10 ms resolution is plenty for the plot, and keeps the SVG small.
         let stride = ((0.01 / a.dt).round() as usize).max(1);
-        let pts = o
-            .history
-            .iter()
-            .step_by(stride)
-            .map(|&(t, e)| (t, e.max(1e-16)))
-            .collect();
-        plot.series.push(Series::new(
-            o.label.clone(),
-            pts,
-            PALETTE[i % PALETTE.len()],
-        ));
+        let pts = o.history.iter().step_by(stride).copied().collect();
+        // Curves that coincide (the exact models at the floor, PD and CT
+        // with the payload) stay visible: the controller sets the line, PD
+        // wide and solid, PID dashed, computed torque thin and dotted on top.
+        let series = Series::new(o.label.clone(), pts, PALETTE[i % PALETTE.len()]);
+        plot.series.push(match o.key.split('_').next() {
+            Some("pid") => series.width(3).dash(10, 6),
+            Some("ct") => series.width(2).dash(3, 3),
+            _ => series.width(5),
+        });
     }
     plot.write(&dir.join("errors"))
 }
@@ -83,7 +89,12 @@ pub(super) fn summary<const N: usize>(
     written: &[PathBuf],
 ) -> String {
     let mut out = String::new();
-    header(&mut out, a, &info.name, setup);
+    header(
+        &mut out,
+        a,
+        &format!("{} (tip {})", info.name, info.tip),
+        setup,
+    );
     let _ = writeln!(out);
     outcome_table(&mut out, outcomes);
     let _ = writeln!(out);
@@ -131,10 +142,15 @@ fn header<const N: usize>(out: &mut String, a: &SimulateArgs, name: &str, setup:
 fn outcome_table<const N: usize>(out: &mut String, outcomes: &[Outcome<N>]) {
     let _ = writeln!(
         out,
-        "  {:<34} {:>12} {:>14} {:>10} {:>10} {:>10} {:>10}",
+        "  {:<34} {:>12} {:>14} {:>10} {:>11} {:>10} {:>10}",
         "experiment", "|e_ss|∞/rad", "predicted/rad", "deviation", "settle/s", "|q̇|∞", "saturated"
     );
     for o in outcomes {
+        let settle = match (o.unstable, o.settle) {
+            (true, _) => "unstable".to_string(),
+            (false, Some(t)) => format!("{t:.2}"),
+            (false, None) => "not settled".to_string(),
+        };
         let ef = o.e_final.amax();
         let pf = o.predicted.amax();
         let (pred, dev) = if pf > 0.0 {
@@ -147,10 +163,46 @@ fn outcome_table<const N: usize>(out: &mut String, outcomes: &[Outcome<N>]) {
         };
         let _ = writeln!(
             out,
-            "  {:<34} {:>12.4e} {:>14} {:>10} {:>10.2} {:>10.1e} {:>10}",
-            o.label, ef, pred, dev, o.settle, o.qd_final, o.saturated
+            "  {:<34} {:>12.4e} {:>14} {:>10} {:>11} {:>10.1e} {:>10}",
+            o.label, ef, pred, dev, settle, o.qd_final, o.saturated
         );
     }
+}
+
+/// One line per experiment whose result means nothing: it went unstable,
+/// or it had not settled when the run ended.
+pub(super) fn warnings<const N: usize>(a: &SimulateArgs, outcomes: &[Outcome<N>]) -> Vec<String> {
+    let mut out = Vec::new();
+    for o in outcomes {
+        let samples = o.history.len().max(1);
+        if o.unstable {
+            let remedy = if Integrator::from(a.integrator) == Integrator::SemiImplicitEuler {
+                "use --integrator rk4, a smaller --dt or a lower --omega"
+            } else {
+                "use a smaller --dt or a lower --omega"
+            };
+            out.push(format!(
+                "{}: unstable: |q_d − q|∞ reached {:.3e} rad from the {} rad offset and ends at \
+                 {:.3e} rad; the torque limits cut the command in {:.0} % of the samples. The \
+                 gains (ω = {} rad/s) are too stiff for the {} integrator at --dt {} s: {remedy}",
+                o.label,
+                o.peak,
+                a.offset,
+                o.e_final.amax(),
+                100.0 * o.saturated as f64 / samples as f64,
+                a.omega,
+                Integrator::from(a.integrator).as_str(),
+                a.dt
+            ));
+        } else if o.settle.is_none() {
+            out.push(format!(
+                "{}: not settled after {} s (|q̇|∞ = {:.2e} rad/s at the end): its final error \
+                 is not the steady state; lengthen --duration",
+                o.label, a.duration, o.qd_final
+            ));
+        }
+    }
+    out
 }
 
 /// What the predictions are, then the final error of every joint.
