@@ -45,7 +45,9 @@ impl fmt::Display for BuildError {
             BuildError::NoOutDir => {
                 write!(f, "OUT_DIR is not set: call out_dir() or run from build.rs")
             }
-            BuildError::InvalidSetting(method, problem) => write!(f, "Builder::{method}: {problem}"),
+            BuildError::InvalidSetting(method, problem) => {
+                write!(f, "Builder::{method}: {problem}")
+            }
         }
     }
 }
@@ -76,7 +78,9 @@ const CLI_TO_BUILDER: &[(&str, &str)] = &[
 fn builder_language(problem: &str) -> String {
     CLI_TO_BUILDER
         .iter()
-        .fold(problem.to_string(), |p, (cli, builder)| p.replace(cli, builder))
+        .fold(problem.to_string(), |p, (cli, builder)| {
+            p.replace(cli, builder)
+        })
 }
 
 /// Configures the generation of one robot module.

@@ -31,11 +31,19 @@ fn massless_robot_names_kinematics_only_method() {
            <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
     )
     .unwrap();
-    let text = Builder::new(&urdf).generate_source().unwrap_err().to_string();
+    let text = Builder::new(&urdf)
+        .generate_source()
+        .unwrap_err()
+        .to_string();
     assert!(text.contains("Builder::kinematics_only()"), "{text}");
     assert!(!text.contains("--kinematics-only"), "{text}");
     // And the Builder method that the message names does work.
-    assert!(Builder::new(&urdf).kinematics_only().generate_source().is_ok());
+    assert!(
+        Builder::new(&urdf)
+            .kinematics_only()
+            .generate_source()
+            .is_ok()
+    );
 }
 
 #[test]
@@ -46,7 +54,8 @@ fn zero_max_statements_is_refused() {
         .generate_source()
         .unwrap_err();
     assert!(
-        err.to_string().starts_with("Builder::max_statements: must be at least 1"),
+        err.to_string()
+            .starts_with("Builder::max_statements: must be at least 1"),
         "{err}"
     );
 }

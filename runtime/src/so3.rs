@@ -20,9 +20,9 @@
 
 use core::f64::consts::PI;
 
-use nalgebra::{Matrix3, Vector3};
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
+use nalgebra::{Matrix3, Vector3};
 
 /// Below this `sin θ` (in [`matrix_to_zyz`]) the ZYZ angles `φ` and `ψ` are not
 /// separately defined and the fixed choice `ψ = 0` is made.

@@ -63,12 +63,30 @@ fn pd_gravity_tick_holds_the_pose() {
 #[test]
 fn every_form_matches_the_full_module() {
     let cases = [
-        ([0.3, -1.1, 0.05], [0.4, -2.0, 0.3], [1.0, 0.5, -2.0], [3.0, -1.0, 2.0]),
-        ([2.0, 0.7, 0.15], [-1.5, 0.2, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]),
-        ([-1.4, 2.2, 0.0], [0.0, 0.0, 0.0], [-3.0, 1.0, 0.5], [1.0, 2.0, -4.0]),
+        (
+            [0.3, -1.1, 0.05],
+            [0.4, -2.0, 0.3],
+            [1.0, 0.5, -2.0],
+            [3.0, -1.0, 2.0],
+        ),
+        (
+            [2.0, 0.7, 0.15],
+            [-1.5, 0.2, 0.0],
+            [0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+        ),
+        (
+            [-1.4, 2.2, 0.0],
+            [0.0, 0.0, 0.0],
+            [-3.0, 1.0, 0.5],
+            [1.0, 2.0, -4.0],
+        ),
     ];
     let close = |a: f64, b: f64, what: &str| {
-        assert!((a - b).abs() <= 1e-12 * (1.0 + a.abs()), "{what}: {a} vs {b}");
+        assert!(
+            (a - b).abs() <= 1e-12 * (1.0 + a.abs()),
+            "{what}: {a} vs {b}"
+        );
     };
     for (q, qd, qdd, tau) in cases {
         let (q, qd, qdd, tau) = (
@@ -80,15 +98,26 @@ fn every_form_matches_the_full_module() {
         let pose = Scara.fk(&q);
         let jac = Scara.jacobian(&q);
         for (name, fk, jk) in [
-            ("kinematics_only", ScaraKinematics.fk(&q), ScaraKinematics.jacobian(&q)),
+            (
+                "kinematics_only",
+                ScaraKinematics.fk(&q),
+                ScaraKinematics.jacobian(&q),
+            ),
             ("from_id", ScaraFromId.fk(&q), ScaraFromId.jacobian(&q)),
-            ("no_id", ScaraNoId.fk_jacobian(&q).0, ScaraNoId.fk_jacobian(&q).1),
+            (
+                "no_id",
+                ScaraNoId.fk_jacobian(&q).0,
+                ScaraNoId.fk_jacobian(&q).1,
+            ),
         ] {
             assert_eq!(fk, pose, "{name}");
             assert_eq!(jk, jac, "{name}");
         }
-        let robots: [(&str, &dyn Dynamics<3>); 3] =
-            [("lean", &ScaraLean), ("from_id", &ScaraFromId), ("no_id", &ScaraNoId)];
+        let robots: [(&str, &dyn Dynamics<3>); 3] = [
+            ("lean", &ScaraLean),
+            ("from_id", &ScaraFromId),
+            ("no_id", &ScaraNoId),
+        ];
         for (name, r) in robots {
             for (a, b) in r.mass_matrix(&q).iter().zip(Scara.mass_matrix(&q).iter()) {
                 close(*a, *b, &format!("{name} M"));
@@ -108,7 +137,11 @@ fn every_form_matches_the_full_module() {
             for (a, b) in fd.iter().zip(Scara.forward_dynamics(&q, &qd, &tau).iter()) {
                 close(*a, *b, &format!("{name} FD"));
             }
-            close(r.kinetic_energy(&q, &qd), Scara.kinetic_energy(&q, &qd), name);
+            close(
+                r.kinetic_energy(&q, &qd),
+                Scara.kinetic_energy(&q, &qd),
+                name,
+            );
             close(r.potential_energy(&q), Scara.potential_energy(&q), name);
         }
     }

@@ -21,9 +21,9 @@
 use core::f64::consts::PI;
 
 use super::IkError;
-use crate::so3::wrap_angle;
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
+use crate::so3::wrap_angle;
 
 /// Relative tolerance (of `L1 + L2`) within which a target on the boundary of
 /// the workspace counts as on it, and `acos` arguments are clamped to `[−1, 1]`.

@@ -54,11 +54,11 @@ pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error}
 pub use pseudo_inverse::PseudoInverse;
 pub use rng::SplitMix64;
 
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 use symdyn_model::RigidTransform;
-#[cfg(not(feature = "std"))]
-use crate::math::Float;
 
 /// How far a target rotation may be from orthonormal (`max |RᵀR − I|`) and its
 /// determinant from 1 before it is refused.

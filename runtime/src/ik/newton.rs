@@ -8,11 +8,11 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, enforce_limits,
     prepare, rotational_joints,
 };
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 use symdyn_model::RigidTransform;
-#[cfg(not(feature = "std"))]
-use crate::math::Float;
 
 /// Newton-Raphson IK (lecture tasks 1 and 2): `q ← q + κ J⁺ e`.
 ///

@@ -10,9 +10,9 @@
 
 use nalgebra::{SMatrix, SVector, Vector6};
 
-use crate::robot::{Jacobian, JointVector};
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
+use crate::robot::{Jacobian, JointVector};
 
 /// How `J⁺` in `Δq = κ J⁺ e` is formed.
 #[derive(Debug, Clone, Copy, PartialEq)]
