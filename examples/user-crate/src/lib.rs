@@ -3,7 +3,7 @@
 //! without std (`default-features = false`).
 //!
 //! ```
-//! let t = symdyn_user_crate_example::scara::fk(&[0.0, 0.0, 0.1]);
+//! let t = symdyn_user_crate_example::scara::fk(&[0.0, 0.0, 0.1, 0.0]);
 //! assert!((t[0][3] - 0.6).abs() < 1e-15);  // 0.35 + 0.25 along x
 //! assert!((t[2][3] - 0.3).abs() < 1e-15);  // 0.4 up, 0.1 down the quill
 //! ```
@@ -24,7 +24,7 @@ symdyn_runtime::impl_generated_robot!(pub struct Scara => scara);
 
 /// The tool pose `(x, y, z)` m with the tool turned `yaw` rad about the
 /// vertical, solved by Levenberg-Marquardt from `seed`; allocation-free.
-pub fn reach(x: f64, y: f64, z: f64, yaw: f64, seed: [f64; 3]) -> Result<IkSolution<3>, IkError> {
+pub fn reach(x: f64, y: f64, z: f64, yaw: f64, seed: [f64; 4]) -> Result<IkSolution<4>, IkError> {
     let target = RigidTransform {
         rotation: Rotation3::from_axis_angle(&Vector3::z_axis(), yaw).into_inner(),
         translation: Vector3::new(x, y, z),
@@ -35,13 +35,13 @@ pub fn reach(x: f64, y: f64, z: f64, yaw: f64, seed: [f64; 3]) -> Result<IkSolut
 /// A joint-space controller holding `q_d`: PD plus the generated gravity
 /// vector ĝ(q), `τ = ĝ(q) + Kp (q_d − q) − Kd q̇`, one `tick` per control period.
 pub struct Hold {
-    pd: PdGravity<'static, Scara, JointTarget<3>, 3>,
+    pd: PdGravity<'static, Scara, JointTarget<4>, 4>,
 }
 
 impl Hold {
     /// Holds `q_d` with natural frequency `omega` rad/s, critically damped:
     /// `Kp_i = M_ii(q_d) ω²`, `Kd_i = 2 M_ii(q_d) ω`.
-    pub fn new(q_d: [f64; 3], omega: f64) -> Self {
+    pub fn new(q_d: [f64; 4], omega: f64) -> Self {
         let m = Scara.mass_matrix(&q_d.into());
         let gains = Gains::from_mass_matrix(&m, omega, 1.0);
         Self {
@@ -50,7 +50,7 @@ impl Hold {
     }
 
     /// The torque command for the measured `q`, `q̇` at time `t`.
-    pub fn tick(&mut self, t: f64, q: [f64; 3], qd: [f64; 3]) -> [f64; 3] {
+    pub fn tick(&mut self, t: f64, q: [f64; 4], qd: [f64; 4]) -> [f64; 4] {
         self.pd.torque(t, &q.into(), &qd.into()).into()
     }
 }

@@ -7,50 +7,56 @@ use symdyn_user_crate_example::{reach, scara, Hold, Scara};
 
 #[test]
 fn fk_and_gravity_match_closed_form() {
-    for &(a, b, d) in &[(0.3, -1.1, 0.05), (2.0, 0.7, 0.15), (-1.4, 2.2, 0.0)] {
-        let t = scara::fk(&[a, b, d]);
+    for &(a, b, d, w) in &[
+        (0.3, -1.1, 0.05, 0.4),
+        (2.0, 0.7, 0.15, -2.0),
+        (-1.4, 2.2, 0.0, 0.0),
+    ] {
+        let t = scara::fk(&[a, b, d, w]);
         let x = 0.35 * f64::cos(a) + 0.25 * f64::cos(a + b);
         let y = 0.35 * f64::sin(a) + 0.25 * f64::sin(a + b);
         assert!((t[0][3] - x).abs() < 1e-15 && (t[1][3] - y).abs() < 1e-15);
         assert!((t[2][3] - (0.4 - d)).abs() < 1e-15);
+        // The tool's yaw is the sum of the revolute joints.
+        assert!((t[1][0].atan2(t[0][0]) - (a + b + w)).abs() < 1e-12);
         // Only the quill's height changes against gravity: U = m·9.81·z with
-        // ∂z/∂d = −1 (the axis points down), so g = ∂U/∂d = −0.4·9.81.
-        let g = scara::gravity(&[a, b, d]);
-        assert!(g[0].abs() < 1e-12 && g[1].abs() < 1e-12);
-        assert!((g[2] + 0.4 * 9.81).abs() < 1e-12, "g = {g:?}");
+        // ∂z/∂d = −1 (the axis points down), so g = ∂U/∂d = −(0.4 + 0.1)·9.81.
+        // The tool roll's 0.1 kg rides on the quill too.
+        let g = scara::gravity(&[a, b, d, w]);
+        assert!(g[0].abs() < 1e-12 && g[1].abs() < 1e-12 && g[3].abs() < 1e-12);
+        assert!((g[2] + 0.5 * 9.81).abs() < 1e-12, "g = {g:?}");
     }
-    assert_eq!(scara::JOINT_NAMES, ["shoulder", "elbow", "quill"]);
+    assert_eq!(scara::JOINT_NAMES, ["shoulder", "elbow", "quill", "wrist"]);
     assert_eq!(scara::JOINT_TYPES[2], "prismatic");
 }
 
 #[test]
 fn ik_reaches_a_tool_pose() {
-    let q_true = [0.7, -1.2, 0.08];
-    let t = scara::fk(&q_true);
-    let yaw = t[1][0].atan2(t[0][0]);
-    let sol = reach(t[0][3], t[1][3], t[2][3], yaw, [0.2, -0.5, 0.0]).unwrap();
+    // The README's call: any (x, y, z, yaw) in reach is a pose of this arm.
+    let sol = reach(0.4, 0.2, 0.35, 0.5, [0.0; 4]).unwrap();
     assert!(sol.converged, "{sol:?}");
     assert!(sol.position_error < 1e-6 && sol.orientation_error < 1e-6);
-    let back = scara::fk(&sol.q.into());
-    for i in 0..3 {
-        assert!((back[i][3] - t[i][3]).abs() < 1e-6);
+    let t = scara::fk(&sol.q.into());
+    let got = [t[0][3], t[1][3], t[2][3], t[1][0].atan2(t[0][0])];
+    for (g, w) in got.iter().zip([0.4, 0.2, 0.35, 0.5]) {
+        assert!((g - w).abs() < 1e-6, "{got:?}");
     }
     // Out of reach (0.6 m is the longest): reported, not an error.
-    let far = reach(0.9, 0.0, 0.3, 0.0, [0.0; 3]).unwrap();
+    let far = reach(0.9, 0.0, 0.3, 0.0, [0.0; 4]).unwrap();
     assert!(!far.converged);
 }
 
 #[test]
 fn pd_gravity_tick_holds_the_pose() {
-    let q_d = [0.4, 0.9, 0.1];
+    let q_d = [0.4, 0.9, 0.1, -0.3];
     let mut hold = Hold::new(q_d, 30.0);
     // At the target and at rest the command is exactly the gravity torque.
-    let tau = hold.tick(0.0, q_d, [0.0; 3]);
+    let tau = hold.tick(0.0, q_d, [0.0; 4]);
     assert_eq!(tau, scara::gravity(&q_d));
     // Closed loop on the generated dynamics from an offset: the error decays.
-    let start = State::at_rest(JointVector::from([0.5, 0.8, 0.05]));
+    let start = State::at_rest(JointVector::from([0.5, 0.8, 0.05, -0.2]));
     let sim = Simulator::new(&Scara, SimConfig::default()).unwrap();
-    let mut controller = |t: f64, q: &JointVector<3>, qd: &JointVector<3>| {
+    let mut controller = |t: f64, q: &JointVector<4>, qd: &JointVector<4>| {
         JointVector::from(hold.tick(t, (*q).into(), (*qd).into()))
     };
     let end = sim.run(start, 2.0, &mut controller, |_| {}).unwrap();
@@ -64,22 +70,22 @@ fn pd_gravity_tick_holds_the_pose() {
 fn every_form_matches_the_full_module() {
     let cases = [
         (
-            [0.3, -1.1, 0.05],
-            [0.4, -2.0, 0.3],
-            [1.0, 0.5, -2.0],
-            [3.0, -1.0, 2.0],
+            [0.3, -1.1, 0.05, 0.4],
+            [0.4, -2.0, 0.3, 1.5],
+            [1.0, 0.5, -2.0, 0.2],
+            [3.0, -1.0, 2.0, 0.1],
         ),
         (
-            [2.0, 0.7, 0.15],
-            [-1.5, 0.2, 0.0],
-            [0.0, 0.0, 0.0],
-            [0.0, 0.0, 0.0],
+            [2.0, 0.7, 0.15, -2.0],
+            [-1.5, 0.2, 0.0, 0.0],
+            [0.0; 4],
+            [0.0; 4],
         ),
         (
-            [-1.4, 2.2, 0.0],
-            [0.0, 0.0, 0.0],
-            [-3.0, 1.0, 0.5],
-            [1.0, 2.0, -4.0],
+            [-1.4, 2.2, 0.0, 0.0],
+            [0.0; 4],
+            [-3.0, 1.0, 0.5, 4.0],
+            [1.0, 2.0, -4.0, 0.05],
         ),
     ];
     let close = |a: f64, b: f64, what: &str| {
@@ -113,7 +119,7 @@ fn every_form_matches_the_full_module() {
             assert_eq!(fk, pose, "{name}");
             assert_eq!(jk, jac, "{name}");
         }
-        let robots: [(&str, &dyn Dynamics<3>); 3] = [
+        let robots: [(&str, &dyn Dynamics<4>); 3] = [
             ("lean", &ScaraLean),
             ("from_id", &ScaraFromId),
             ("no_id", &ScaraNoId),
