@@ -60,8 +60,11 @@ fn strings(v: &[&str]) -> Vec<String> {
     v.iter().map(|s| s.to_string()).collect()
 }
 
-/// `(command and short base arguments, options with their value count)`.
-fn commands() -> Vec<(Vec<String>, Vec<(&'static str, usize)>)> {
+/// Options with the number of values each takes.
+type Options = Vec<(&'static str, usize)>;
+
+/// `(command and short base arguments, its numeric options)`.
+fn commands() -> Vec<(Vec<String>, Options)> {
     vec![
         (
             strings(&["circle", "--no-plots", "--period", "0.5", "--out", "out"]),

@@ -354,7 +354,7 @@ fn read_rows<const N: usize, R: Kinematics<N>>(
         }
         let quat = Quaternion::new(v[3], v[4], v[5], v[6]);
         let off = (quat.norm() - 1.0).abs();
-        if !(off <= QUATERNION_NORM_TOLERANCE) {
+        if off.is_nan() || off > QUATERNION_NORM_TOLERANCE {
             return Err(format!(
                 "{file}: line {line}: quaternion (qw,qx,qy,qz) has norm {}, more than \
                  {QUATERNION_NORM_TOLERANCE:e} from 1; write a unit quaternion",

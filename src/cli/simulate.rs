@@ -448,7 +448,7 @@ impl<const N: usize> Outcome<N> {
         // offset and the prediction), or, in a run long enough to settle
         // (5/ω), it never settled while the torque limits cut the command in
         // most samples (a limit cycle; a short run is all initial transient).
-        let grew = !(peak <= 2.0 * a.offset.abs().max(predicted.amax()));
+        let grew = peak.is_nan() || peak > 2.0 * a.offset.abs().max(predicted.amax());
         let cycling = end >= 5.0 / a.omega && 2 * trace.saturated > trace.history.len() && !at_rest;
         let unstable = grew || cycling;
         let settled = !unstable && at_rest;
