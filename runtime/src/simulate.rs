@@ -358,7 +358,9 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         (duration / self.config.dt).round().max(0.0) as usize
     }
 
-    /// Runs `steps(duration)` steps from `initial` under `controller`, calling
+    /// Runs `steps(duration)` steps from `initial` under `controller` (a
+    /// `duration` that is NaN, infinite or negative is
+    /// [`SimError::InvalidConfig`]), calling
     /// `observer` with every sample `k = 0 ..= steps` (the last sample's
     /// torque is the command the controller gives at the final state, which
     /// is not applied). Returns the final state.
@@ -379,6 +381,14 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         C: Controller<N> + ?Sized,
         O: FnMut(&Sample<N>),
     {
+        // NaN or infinity would run forever (`steps` saturates).
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(SimError::InvalidConfig {
+                name: "duration",
+                value: duration,
+                reason: "must be finite and non-negative",
+            });
+        }
         self.check(&initial)?;
         let steps = self.steps(duration);
         let t0 = initial.t;
@@ -424,7 +434,16 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
     where
         C: Controller<N> + ?Sized,
     {
-        let mut out = Vec::with_capacity(self.steps(duration) + 1);
+        let mut out = Vec::new();
+        // Not `with_capacity`: a duration whose samples memory cannot hold
+        // is an error, not an abort.
+        if duration.is_finite() && out.try_reserve_exact(self.steps(duration) + 1).is_err() {
+            return Err(SimError::InvalidConfig {
+                name: "duration",
+                value: duration,
+                reason: "needs more samples than memory holds",
+            });
+        }
         self.run(initial, duration, controller, |s| out.push(*s))?;
         Ok(out)
     }

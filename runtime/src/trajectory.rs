@@ -377,6 +377,13 @@ pub enum PathError {
         /// Sample time, s.
         t: f64,
     },
+    /// The path's duration over the step is not a sample count that fits
+    /// in memory (or is not finite).
+    #[error("the path needs {samples:e} samples, more than memory holds")]
+    TooLong {
+        /// `round(duration / dt) + 1`.
+        samples: f64,
+    },
     /// A setting is out of range.
     #[error("invalid path setting {name} = {value}")]
     InvalidOption {
@@ -575,16 +582,33 @@ where
             value: opts.dt,
         });
     }
-    let samples = (path.duration() / opts.dt).round() as usize + 1;
+    // The sample count, and the memory for it, before any work: a duration
+    // that is not finite, or more samples than memory holds, is an error,
+    // not an abort.
+    let count = (path.duration() / opts.dt).round() + 1.0;
+    let too_long = PathError::TooLong { samples: count };
+    if !(count >= 1.0 && count <= (isize::MAX as usize / (24 * N + 32)) as f64) {
+        return Err(too_long);
+    }
+    let samples = count as usize;
     let mut out = JointPath {
         dt: opts.dt,
-        q: Vec::with_capacity(samples),
-        qd: Vec::with_capacity(samples),
-        qdd: Vec::with_capacity(samples),
-        iterations: Vec::with_capacity(samples),
-        position_error: Vec::with_capacity(samples),
-        orientation_error: Vec::with_capacity(samples),
+        q: Vec::new(),
+        qd: Vec::new(),
+        qdd: Vec::new(),
+        iterations: Vec::new(),
+        position_error: Vec::new(),
+        orientation_error: Vec::new(),
     };
+    let reserved = out.q.try_reserve_exact(samples).is_ok()
+        && out.qd.try_reserve_exact(samples).is_ok()
+        && out.qdd.try_reserve_exact(samples).is_ok()
+        && out.iterations.try_reserve_exact(samples).is_ok()
+        && out.position_error.try_reserve_exact(samples).is_ok()
+        && out.orientation_error.try_reserve_exact(samples).is_ok();
+    if !reserved {
+        return Err(too_long);
+    }
     let first = ik::LevenbergMarquardt {
         tolerances: opts.tolerances,
         max_iterations: opts.max_iterations,

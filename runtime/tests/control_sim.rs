@@ -331,6 +331,60 @@ fn divergence_and_non_finite_are_typed_errors() {
     ));
 }
 
+/// Durations that would hang or abort are errors before any step or
+/// allocation: a NaN or infinite run, a path of more samples than memory.
+#[test]
+fn impossible_durations_are_errors_not_hangs_or_aborts() {
+    let sim = Simulator::new(&Ur5e, SimConfig::default()).unwrap();
+    let mut zero = |_t: f64, _q: &JointVector<6>, _qd: &JointVector<6>| JointVector::<6>::zeros();
+    for d in [f64::NAN, f64::INFINITY, -1.0] {
+        let err = sim
+            .run(State::at_rest(JointVector::zeros()), d, &mut zero, |_| {})
+            .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                SimError::InvalidConfig {
+                    name: "duration",
+                    ..
+                }
+            ),
+            "{d}: {err:?}"
+        );
+        assert!(
+            sim.record(State::at_rest(JointVector::zeros()), d, &mut zero)
+                .is_err()
+        );
+    }
+    let err = sim
+        .record(State::at_rest(JointVector::zeros()), 1e15, &mut zero)
+        .unwrap_err();
+    assert!(
+        matches!(
+            err,
+            SimError::InvalidConfig {
+                name: "duration",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    for period in [1e9, 1e30, f64::INFINITY] {
+        let circle = Circle::default_task(period);
+        let err = solve_path(
+            &Ur5e,
+            &circle,
+            &JointVector::zeros(),
+            &PathOptions::default(),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(err, symdyn_runtime::trajectory::PathError::TooLong { .. }),
+            "{period}: {err:?}"
+        );
+    }
+}
+
 // ---------------------------------------------------------------------------
 // Payload plant and J̇.
 
