@@ -47,7 +47,12 @@
 //! assert!((e1 - e0).abs() < 1e-9 * e0.abs());
 //! ```
 
+#[cfg(all(feature = "alloc", not(feature = "std")))]
+use alloc::vec::Vec;
+
 use crate::control::Controller;
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{Dynamics, JointVector};
 
 /// Time integration scheme.
@@ -157,8 +162,8 @@ pub enum Quantity {
     Torque,
 }
 
-impl std::fmt::Display for Quantity {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl core::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
             Quantity::Position => "position",
             Quantity::Velocity => "velocity",
@@ -353,7 +358,9 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         (duration / self.config.dt).round().max(0.0) as usize
     }
 
-    /// Runs `steps(duration)` steps from `initial` under `controller`, calling
+    /// Runs `steps(duration)` steps from `initial` under `controller` (a
+    /// `duration` that is NaN, infinite or negative is
+    /// [`SimError::InvalidConfig`]), calling
     /// `observer` with every sample `k = 0 ..= steps` (the last sample's
     /// torque is the command the controller gives at the final state, which
     /// is not applied). Returns the final state.
@@ -374,6 +381,14 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         C: Controller<N> + ?Sized,
         O: FnMut(&Sample<N>),
     {
+        // NaN or infinity would run forever (`steps` saturates).
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(SimError::InvalidConfig {
+                name: "duration",
+                value: duration,
+                reason: "must be finite and non-negative",
+            });
+        }
         self.check(&initial)?;
         let steps = self.steps(duration);
         let t0 = initial.t;
@@ -404,10 +419,12 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         Ok(state)
     }
 
-    /// [`run`](Self::run), recording every sample into a preallocated `Vec`.
+    /// [`run`](Self::run), recording every sample into a preallocated `Vec`
+    /// (feature `alloc`).
     ///
     /// # Errors
     /// As [`run`](Self::run); the partial recording is dropped.
+    #[cfg(feature = "alloc")]
     pub fn record<C>(
         &self,
         initial: State<N>,
@@ -417,7 +434,16 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
     where
         C: Controller<N> + ?Sized,
     {
-        let mut out = Vec::with_capacity(self.steps(duration) + 1);
+        let mut out = Vec::new();
+        // Not `with_capacity`: a duration whose samples memory cannot hold
+        // is an error, not an abort.
+        if duration.is_finite() && out.try_reserve_exact(self.steps(duration) + 1).is_err() {
+            return Err(SimError::InvalidConfig {
+                name: "duration",
+                value: duration,
+                reason: "needs more samples than memory holds",
+            });
+        }
         self.run(initial, duration, controller, |s| out.push(*s))?;
         Ok(out)
     }

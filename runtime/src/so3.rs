@@ -20,6 +20,8 @@
 
 use core::f64::consts::PI;
 
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use nalgebra::{Matrix3, Vector3};
 
 /// Below this `sin θ` (in [`matrix_to_zyz`]) the ZYZ angles `φ` and `ψ` are not

@@ -12,7 +12,7 @@ use super::{CliError, CoriolisArg, load_model_strict};
 pub struct InfoArgs {
     /// The URDF file.
     urdf: Option<PathBuf>,
-    /// A bundled robot instead of a file.
+    /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
     /// Tip link(s) for the kinematics counts; repeat or comma-separate, `all`
@@ -23,7 +23,7 @@ pub struct InfoArgs {
     #[arg(long)]
     strict: bool,
     /// Functions not to generate, comma-separated (e.g. `christoffel,coriolis_matrix`).
-    #[arg(long, value_delimiter = ',', value_name = "FUNCTION")]
+    #[arg(long, value_delimiter = ',', value_name = "FUNCTION", value_parser = super::args::parse_function)]
     skip: Vec<Function>,
     /// How to form the Coriolis matrix: from the Christoffel symbols (O(n³)
     /// expressions) or from the momentum M q̇ (O(n²), for long chains).

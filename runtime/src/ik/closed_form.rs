@@ -21,6 +21,8 @@
 use core::f64::consts::PI;
 
 use super::IkError;
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::so3::wrap_angle;
 
 /// Relative tolerance (of `L1 + L2`) within which a target on the boundary of

@@ -54,6 +54,8 @@ pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error}
 pub use pseudo_inverse::PseudoInverse;
 pub use rng::SplitMix64;
 
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 use symdyn_model::RigidTransform;

@@ -8,6 +8,8 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, enforce_limits,
     prepare, rotational_joints,
 };
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{JointVector, Kinematics};
 use crate::so3;
 use symdyn_model::RigidTransform;

@@ -10,6 +10,8 @@
 
 use nalgebra::{SMatrix, SVector, Vector6};
 
+#[cfg(not(feature = "std"))]
+use crate::math::Float;
 use crate::robot::{Jacobian, JointVector};
 
 /// How `J⁺` in `Δq = κ J⁺ e` is formed.
