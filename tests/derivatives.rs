@@ -89,7 +89,7 @@ fn derivatives_match_central_differences() {
             let g = |a: &[Vec<f64>]| eval(&l, "gravity", &[&a[0]]);
             close(
                 &eval(&l, "gravity_derivatives", &[&q]),
-                &numeric(&g, &[q.clone()], 0),
+                &numeric(&g, std::slice::from_ref(&q), 0),
                 &format!("{ctx}: ∂g/∂q"),
             );
 
@@ -126,7 +126,7 @@ fn derivatives_match_central_differences() {
 
             // J̇ along q̇: d/dt J(q + t q̇) at t = 0; J̇ q̇ the bias acceleration.
             let jac = |a: &[Vec<f64>]| eval(&l, "jacobian", &[&a[0]]);
-            let jq = numeric(&jac, &[q.clone()], 0); // [(6n) x n]
+            let jq = numeric(&jac, std::slice::from_ref(&q), 0); // [(6n) x n]
             let jd: Vec<f64> = (0..6 * n)
                 .map(|i| (0..n).map(|j| jq[i * n + j] * qd[j]).sum())
                 .collect();
