@@ -1,4 +1,5 @@
-//! Line plots for `circle` and `simulate`, written as PNG and SVG (plotters).
+//! Line plots for `circle` and `simulate`, written as PNG and SVG (plotters;
+//! PNG encoded by [`write_png`]).
 //!
 //! plotters is built without system-font support (`ab_glyph`), so a TrueType
 //! font must be registered before any text is drawn, or drawing fails with
@@ -111,11 +112,16 @@ impl LinePlot {
         let png = stem.with_extension("png");
         let svg = stem.with_extension("svg");
         {
-            let root = BitMapBackend::new(&png, self.size).into_drawing_area();
-            self.draw(&root)
-                .map_err(|e| format!("drawing {}: {e}", png.display()))?;
-            root.present()
-                .map_err(|e| format!("writing {}: {e}", png.display()))?;
+            let (w, h) = self.size;
+            let mut rgb = vec![0u8; w as usize * h as usize * 3];
+            {
+                let root = BitMapBackend::with_buffer(&mut rgb, self.size).into_drawing_area();
+                self.draw(&root)
+                    .map_err(|e| format!("drawing {}: {e}", png.display()))?;
+                root.present()
+                    .map_err(|e| format!("drawing {}: {e}", png.display()))?;
+            }
+            write_png(&png, &rgb, self.size)?;
         }
         {
             let root = SVGBackend::new(&svg, self.size).into_drawing_area();
@@ -259,6 +265,23 @@ impl LinePlot {
         }
         Ok(())
     }
+}
+
+/// Writes an 8-bit RGB buffer of `size` pixels as a PNG file (with the
+/// `png` crate: plotters is built without `image`, whose JPEG and BMP
+/// support the plots do not need).
+pub fn write_png(path: &Path, rgb: &[u8], (w, h): (u32, u32)) -> Result<(), CliError> {
+    let fail = |e: &dyn std::fmt::Display| format!("writing {}: {e}", path.display());
+    let file = std::fs::File::create(path).map_err(|e| fail(&e))?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    // As `image` encoded them: adaptive filtering, several times smaller.
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+    let mut writer = encoder.write_header().map_err(|e| fail(&e))?;
+    writer.write_image_data(rgb).map_err(|e| fail(&e))?;
+    writer.finish().map_err(|e| fail(&e))?;
+    Ok(())
 }
 
 /// A tick label without float noise: `0.30000000000000004` → `0.3`.
