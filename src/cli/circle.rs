@@ -30,6 +30,7 @@ use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
 
 mod report;
+mod view;
 
 /// The drawing plane.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -138,7 +139,10 @@ where
         return Err(report::failed_run(&a.out, &run.rows, e));
     }
     let metrics = Metrics::measure(robot, &task.circle, &plan.path, &run.rows);
-    let written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
+    let mut written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
+    if !a.no_plots {
+        written.extend(view::write(a, &task.circle, &run.rows, &info.name)?);
+    }
     print!(
         "{}",
         report::summary(a, info, &task, &plan, &run, &metrics, &written)
