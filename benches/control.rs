@@ -1,7 +1,7 @@
 //! The cost of a control tick and of a simulation step on the generated UR5e,
 //! and of the same tick on the generic runtime model (criterion).
 //!
-//! `cargo bench --bench control`. A tick allocates nothing (asserted by the
+//! `cargo bench -p symdyn-benches --bench control`. A tick allocates nothing (asserted by the
 //! counting-allocator test in `runtime/tests/control_sim.rs`); this measures
 //! its time.
 
@@ -32,7 +32,7 @@ fn main() {
         PidGains::from_mass_matrix(&Ur5e.mass_matrix(&hold), 30.0, 1.0, 0.25, rated * 0.5);
     let model = Model::from_urdf_file(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/generated/robots/ur5e.urdf"
+        "/../generated/robots/ur5e.urdf"
     ))
     .unwrap();
     let generic = GenericRobot::<6>::new(model, None).unwrap();

@@ -5,13 +5,13 @@
 //! crate's `JacobianIkSolver` on the same URDF file.
 //!
 //! ```sh
-//! cargo bench --bench ik                          # the protocol, 10000 problems per robot
-//! cargo bench --bench ik -- --targets 2000 --robots ur5e
-//! cargo bench --bench ik -- --k 0.5:1000            # other k configurations (κ:num_max_try,…)
-//! cargo bench --bench ik -- trace-k panda 17 [κ]  # k's iteration, replayed, on problem 17
-//! cargo bench --bench ik -- probe-lm ur5e 5630      # symdyn LM variants on one problem
-//! cargo bench --bench ik -- pinv                  # cost of one J⁺e (MP and DLS)
-//! cargo bench --bench ik -- criterion             # criterion means over 256 problems
+//! cargo bench -p symdyn-benches --bench ik                          # the protocol, 10000 problems per robot
+//! cargo bench -p symdyn-benches --bench ik -- --targets 2000 --robots ur5e
+//! cargo bench -p symdyn-benches --bench ik -- --k 0.5:1000            # other k configurations (κ:num_max_try,…)
+//! cargo bench -p symdyn-benches --bench ik -- trace-k panda 17 [κ]  # k's iteration, replayed, on problem 17
+//! cargo bench -p symdyn-benches --bench ik -- probe-lm ur5e 5630      # symdyn LM variants on one problem
+//! cargo bench -p symdyn-benches --bench ik -- pinv                  # cost of one J⁺e (MP and DLS)
+//! cargo bench -p symdyn-benches --bench ik -- criterion             # criterion means over 256 problems
 //! ```
 //!
 //! Protocol (`support/ik.rs`): fixed RNG seed; targets are FK of random
@@ -514,7 +514,7 @@ fn run_robot<const N: usize, G: Kinematics<N>>(
             examples_near.truncate(5);
             examples_pinned.truncate(5);
             println!(
-                "  e.g. (`cargo bench --bench ik -- trace-k {robot} INDEX {kappa}`): near {examples_near:?}, \
+                "  e.g. (`cargo bench -p symdyn-benches --bench ik -- trace-k {robot} INDEX {kappa}`): near {examples_near:?}, \
                  at a limit {examples_pinned:?}"
             );
         }

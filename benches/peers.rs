@@ -2,7 +2,7 @@
 //! runtime, dynibo and k, on the same URDF files and inputs, after checking
 //! that they agree (see `support/peers.rs`).
 //!
-//! `cargo bench --bench peers` (filter: `-- ur5e/inverse_dynamics`).
+//! `cargo bench -p symdyn-benches --bench peers` (filter: `-- ur5e/inverse_dynamics`).
 //! Results: `target/criterion/<robot>_<function>/<library>/new/estimates.json`;
 //! `python3 scripts/bench_table.py` turns them into the BENCHMARKS.md tables.
 

@@ -1,6 +1,6 @@
 //! Scaling study: how generation, compilation and run time grow with the robot.
 //!
-//! `cargo bench --bench scaling -- full` measures random serial chains and
+//! `cargo bench -p symdyn-benches --bench scaling -- full` measures random serial chains and
 //! trees (`support/random_urdf.rs`, fixed seed) of n = 2, 4, 6, 8, 12, 16, 24
 //! and 32 moving joints; without `full` (as under a plain `cargo bench`) only
 //! n = 2, 4, 6. For each robot:
@@ -89,8 +89,10 @@ pub struct RobotRow {
     pub functions: Vec<FnRow>,
 }
 
+/// The workspace root (this package is its `benches/` directory).
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let benches = Path::new(env!("CARGO_MANIFEST_DIR"));
+    benches.parent().unwrap_or(benches).to_path_buf()
 }
 
 fn generate_timed(model: &Model, opts: &Options) -> (symdyn::codegen::Generated, f64, f64) {
@@ -231,7 +233,7 @@ fn main() {
         &[2, 4, 6, 8, 12, 16, 24, 32]
     } else {
         eprintln!(
-            "scaling: quick run (n = 2, 4, 6); `cargo bench --bench scaling -- full` for all"
+            "scaling: quick run (n = 2, 4, 6); `cargo bench -p symdyn-benches --bench scaling -- full` for all"
         );
         &[2, 4, 6]
     };

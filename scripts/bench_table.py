@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""BENCHMARKS.md tables from a `cargo bench --bench peers` run and
+"""BENCHMARKS.md tables from a `cargo bench -p symdyn-benches --bench peers` run and
 `scripts/callgrind.sh`.
 
     python3 scripts/bench_table.py [CRITERION_DIR] [CALLGRIND_TSV]

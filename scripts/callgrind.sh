@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 filter="${1:-}"
 N="${CALLGRIND_ITERS:-500}"
-bin=$(cargo bench --bench callgrind --no-run --message-format=json 2>/dev/null |
+bin=$(cargo bench -p symdyn-benches --bench callgrind --no-run --message-format=json 2>/dev/null |
   python3 -c 'import json,sys
 for l in sys.stdin:
     m = json.loads(l)

@@ -156,7 +156,7 @@ pub fn median(sorted: &[f64]) -> f64 {
 /// Absolute path of a bundled URDF.
 pub fn urdf_path(robot: &str) -> String {
     format!(
-        "{}/generated/robots/{robot}.urdf",
+        "{}/../generated/robots/{robot}.urdf",
         env!("CARGO_MANIFEST_DIR")
     )
 }

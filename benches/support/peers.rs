@@ -106,7 +106,7 @@ pub fn assert_close(what: &str, a: &[f64], b: &[f64]) {
 /// Absolute path of a bundled URDF.
 pub fn urdf_path(robot: &str) -> String {
     format!(
-        "{}/generated/robots/{robot}.urdf",
+        "{}/../generated/robots/{robot}.urdf",
         env!("CARGO_MANIFEST_DIR")
     )
 }
