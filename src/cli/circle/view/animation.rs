@@ -120,7 +120,17 @@ impl Views {
         );
         let normal = Camera::along_normal(&scene.circle);
         let rect = |i: usize| (w * i as f64, f64::from(HEAD), w, h);
-        let fit = |c: &Camera, i: usize| Fit::new(c, scene.all_points(), rect(i), 30.0);
+        // Fit everything drawn, the floor grid too where it is drawn.
+        let grid: Vec<Vector3<f64>> = floor_grid(scene).into_iter().flatten().collect();
+        let fit = |c: &Camera, i: usize| {
+            let floor = if shows_floor(c) { &grid[..] } else { &[] };
+            Fit::new(
+                c,
+                scene.all_points().chain(floor.iter().copied()),
+                rect(i),
+                30.0,
+            )
+        };
         let pixel_rect = |i: usize| {
             let (x, y, w, h) = rect(i);
             (x as i32, y as i32, (x + w) as i32 - 1, (y + h) as i32 - 1)
@@ -232,8 +242,7 @@ fn draw_view<DB: DrawingBackend>(
         let (u, v) = fit.pixel((x, y));
         (u.round() as i32, v.round() as i32)
     };
-    // The floor (z = 0) grid, in views that do not look along it.
-    if camera.toward.z.abs() > 0.05 {
+    if shows_floor(camera) {
         for line in floor_grid(scene) {
             root.draw(&PathElement::new(
                 line.iter().map(&px).collect::<Vec<_>>(),
@@ -279,6 +288,11 @@ fn draw_view<DB: DrawingBackend>(
         ))?;
     }
     Ok(())
+}
+
+/// Whether a view draws the floor (z = 0) grid: unless it looks along it.
+fn shows_floor(camera: &Camera) -> bool {
+    camera.toward.z.abs() > 0.05
 }
 
 /// Lines of a square grid on the floor under the arm, 0.1 m apart (coarser
