@@ -31,6 +31,7 @@ use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
 
 mod report;
+mod view;
 
 /// The drawing plane.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -140,7 +141,10 @@ where
         return Err(report::failed_run(&a.out, &run.rows, e));
     }
     let metrics = Metrics::measure(robot, &task.circle, &plan.path, &run.rows);
-    let written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
+    let mut written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
+    if !a.no_plots {
+        written.extend(view::write(a, &task.circle, &run.rows, &info.name)?);
+    }
     // A closed stdout (`symdyn circle | head`) is an error to return, not a panic.
     let text = report::summary(a, info, &task, &plan, &run, &metrics, &written);
     std::io::stdout().write_all(text.as_bytes())?;
