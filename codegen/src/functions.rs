@@ -427,24 +427,19 @@ fn build_forward_dynamics_with(l: &mut Lowering, tip: usize) -> Result<Vec<Id>, 
         let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
         let bias = rnea::rnea(&mut l.sm, &qd, &zeros, &gravity);
         let tau = l.sm.tau.clone();
-        let rhs: Vec<Id> = tau.iter().zip(&bias).map(|(&t, &b)| l.sm.g.sub(t, b)).collect();
+        let rhs: Vec<Id> = tau
+            .iter()
+            .zip(&bias)
+            .map(|(&t, &b)| l.sm.g.sub(t, b))
+            .collect();
         let m = crba::mass_matrix(&mut l.sm);
         Ok(forward_dynamics::solve_mass_matrix(&mut l.sm, &m, &rhs)
             .expect("a symbolic pivot is never the constant zero"))
     })
 }
 
-/// The base parameters of a model: which columns of the regressor are
-/// independent, and how the standard parameters combine into them.
-#[derive(Clone, Debug)]
-pub struct BaseParams {
-    /// Regressor columns (standard parameter indices) of the base parameters.
-    pub columns: Vec<usize>,
-    /// `β = map · π`: one row per base parameter over the standard ones.
-    pub map: Vec<Vec<f64>>,
-    /// Each base parameter as a readable combination, e.g. `Izz_0 + 0.5·m_1`.
-    pub names: Vec<String>,
-}
+/// The base parameters of a model (`symdyn_model::params::BaseParams`).
+pub use symdyn_model::params::BaseParams;
 
 /// The state of one lowering: the graph, the options the builders need, and
 /// the quantities several functions share, each built on first use.
@@ -508,12 +503,19 @@ impl<'m> Lowering<'m> {
             let p = 10 * self.sm.model.bodies();
             let cols: Vec<Vec<Id>> = (0..p)
                 .map(|k| {
-                    let wrt = Input { arg: Arg::Params.id(), index: k as u16 };
+                    let wrt = Input {
+                        arg: Arg::Params.id(),
+                        index: k as u16,
+                    };
                     self.sm.g.diff(&tau, wrt)
                 })
                 .collect();
             let nv = self.sm.model.nv();
-            self.regressor = Some((0..nv).flat_map(|i| cols.iter().map(move |c| c[i])).collect());
+            self.regressor = Some(
+                (0..nv)
+                    .flat_map(|i| cols.iter().map(move |c| c[i]))
+                    .collect(),
+            );
         }
         self.regressor.clone().expect("just built")
     }

@@ -758,7 +758,10 @@ mod tests {
             },
         )
         .unwrap();
-        for &f in Function::ALL.iter().filter(|f| f.def().needs != Needs::Parameters) {
+        for &f in Function::ALL
+            .iter()
+            .filter(|f| f.def().needs != Needs::Parameters)
+        {
             let emitted = some.source.contains(&format!("pub fn {}(", f.name()));
             assert_eq!(emitted, !skip.contains(&f), "{f}");
         }

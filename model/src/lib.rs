@@ -10,6 +10,7 @@
 //!   (`nq`, `nv`), coordinate offsets (`idx_q`, `idx_v`), configuration map and
 //!   motion subspace;
 //! - [`spatial`]: spatial (6-D) motion, force and inertia algebra;
+//! - [`params`]: the inertial parameters of the bodies and the base parameters;
 //! - [`RigidTransform`] and [`Inertia`].
 //!
 //! It depends on no other symdyn crate.
@@ -34,6 +35,7 @@ pub mod error;
 pub mod inertia;
 pub mod joint;
 pub mod model;
+pub mod params;
 pub mod spatial;
 #[cfg(feature = "testing")]
 pub mod testing;

@@ -261,6 +261,37 @@ impl SpatialInertia {
         }
     }
 
+    /// The spatial inertia of the 10 inertial parameters
+    /// `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]` (Pinocchio's
+    /// order; the rotational inertia about the frame's origin). Any 10 numbers
+    /// give one, physical or not, so it also stands for a regressor column
+    /// (one parameter 1, the others 0) or a difference of two bodies.
+    pub fn from_params(p: &[f64; 10]) -> Self {
+        Self {
+            mass: p[0],
+            first_moment: Vector3::new(p[1], p[2], p[3]),
+            rotational: Matrix3::new(p[4], p[5], p[7], p[5], p[6], p[8], p[7], p[8], p[9]),
+        }
+    }
+
+    /// The 10 inertial parameters, the inverse of [`SpatialInertia::from_params`]
+    /// (the rotational inertia read from its upper triangle).
+    pub fn to_params(&self) -> [f64; 10] {
+        let (h, i) = (&self.first_moment, &self.rotational);
+        [
+            self.mass,
+            h[0],
+            h[1],
+            h[2],
+            i[(0, 0)],
+            i[(0, 1)],
+            i[(1, 1)],
+            i[(0, 2)],
+            i[(1, 2)],
+            i[(2, 2)],
+        ]
+    }
+
     /// The 6×6 matrix `[[I_o, h×], [−h×, m 1]]` acting on `[ω; v]`.
     pub fn to_matrix(&self) -> Matrix6<f64> {
         let h = self.first_moment.cross_matrix();
@@ -427,6 +458,27 @@ mod tests {
 
     fn close(a: &Vector6<f64>, b: &Vector6<f64>) {
         assert!((a - b).norm() <= 1e-14 * (1.0 + a.norm()), "{a} vs {b}");
+    }
+
+    #[test]
+    fn params_round_trip_and_order() {
+        let i = inertia();
+        let p = i.to_params();
+        assert_eq!(SpatialInertia::from_params(&p), i);
+        assert_eq!(p[0], 1.7);
+        assert_eq!([p[1], p[2], p[3]], [0.1 * 1.7, -0.3 * 1.7, 0.25 * 1.7]);
+        let r = i.rotational;
+        assert_eq!(
+            [p[4], p[5], p[6], p[7], p[8], p[9]],
+            [
+                r[(0, 0)],
+                r[(0, 1)],
+                r[(1, 1)],
+                r[(0, 2)],
+                r[(1, 2)],
+                r[(2, 2)]
+            ]
+        );
     }
 
     #[test]
