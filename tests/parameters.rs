@@ -11,9 +11,7 @@ use rand::Rng;
 use symdyn::codegen::params::model_params;
 use symdyn::codegen::{Lowered, Options, generate, lower};
 use symdyn::runtime::testing::{RandomRobotSpec, random_model, rng};
-use symdyn::runtime::{
-    Dynamics, GenericRobot, Inertia, JointVector, Model, dispatch_dof,
-};
+use symdyn::runtime::{Dynamics, GenericRobot, Inertia, JointVector, Model, dispatch_dof};
 
 fn bundled(name: &str) -> Model {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/robots");
@@ -31,7 +29,10 @@ fn options(model: &Model) -> Options {
 fn rel(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
     let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
-    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
 }
 
 struct State {
@@ -55,17 +56,23 @@ fn state(model: &Model, r: &mut impl Rng) -> State {
 }
 
 fn eval(l: &Lowered, name: &str, args: &[&[f64]]) -> Vec<f64> {
-    l.eval(name, args).unwrap_or_else(|| panic!("{name} is generated"))
+    l.eval(name, args)
+        .unwrap_or_else(|| panic!("{name} is generated"))
 }
 
 /// `Y · π` for the row-major regressor `y` of `n` rows.
 fn times(y: &[f64], n: usize, pi: &[f64]) -> Vec<f64> {
     let p = pi.len();
-    (0..n).map(|i| (0..p).map(|k| y[i * p + k] * pi[k]).sum()).collect()
+    (0..n)
+        .map(|i| (0..p).map(|k| y[i * p + k] * pi[k]).sum())
+        .collect()
 }
 
 fn models() -> Vec<Model> {
-    let mut out: Vec<Model> = ["planar2r", "ur5e", "panda", "awkward"].iter().map(|n| bundled(n)).collect();
+    let mut out: Vec<Model> = ["planar2r", "ur5e", "panda", "awkward"]
+        .iter()
+        .map(|n| bundled(n))
+        .collect();
     let mut r = rng(77);
     for dof in 1..=6 {
         out.push(random_model(&mut r, &RandomRobotSpec::chain(dof)));
@@ -88,9 +95,21 @@ fn regressor_times_params_is_inverse_dynamics_and_the_with_forms_are_the_constan
             let ctx = &model.source;
             assert!(rel(&times(&y, n, &pi), &id) < 1e-10, "{ctx}: Y·PARAMS ≠ ID");
             let pairs: [(&str, Vec<f64>, Vec<f64>); 4] = [
-                ("inverse_dynamics_with", eval(&l, "inverse_dynamics_with", &[&pi, &s.q, &s.qd, &s.qdd]), id),
-                ("mass_matrix_with", eval(&l, "mass_matrix_with", &[&pi, &s.q]), eval(&l, "mass_matrix", &[&s.q])),
-                ("gravity_with", eval(&l, "gravity_with", &[&pi, &s.q]), eval(&l, "gravity", &[&s.q])),
+                (
+                    "inverse_dynamics_with",
+                    eval(&l, "inverse_dynamics_with", &[&pi, &s.q, &s.qd, &s.qdd]),
+                    id,
+                ),
+                (
+                    "mass_matrix_with",
+                    eval(&l, "mass_matrix_with", &[&pi, &s.q]),
+                    eval(&l, "mass_matrix", &[&s.q]),
+                ),
+                (
+                    "gravity_with",
+                    eval(&l, "gravity_with", &[&pi, &s.q]),
+                    eval(&l, "gravity", &[&s.q]),
+                ),
                 (
                     "forward_dynamics_with",
                     eval(&l, "forward_dynamics_with", &[&pi, &s.q, &s.qd, &s.tau]),
@@ -98,7 +117,11 @@ fn regressor_times_params_is_inverse_dynamics_and_the_with_forms_are_the_constan
                 ),
             ];
             for (name, with, constant) in pairs {
-                assert!(rel(&with, &constant) < 1e-12, "{ctx}: {name}(PARAMS) differs by {:e}", rel(&with, &constant));
+                assert!(
+                    rel(&with, &constant) < 1e-12,
+                    "{ctx}: {name}(PARAMS) differs by {:e}",
+                    rel(&with, &constant)
+                );
             }
         }
     }
@@ -107,12 +130,25 @@ fn regressor_times_params_is_inverse_dynamics_and_the_with_forms_are_the_constan
 /// A random physical body: mass, centre of mass, a rotated box inertia.
 fn random_inertia(r: &mut impl Rng) -> Inertia {
     let mass = r.random_range(0.2..5.0);
-    let (a, b, c): (f64, f64, f64) = (r.random_range(0.05..0.5), r.random_range(0.05..0.5), r.random_range(0.05..0.5));
-    let diag = Matrix3::from_diagonal(&Vector3::new(b * b + c * c, a * a + c * c, a * a + b * b)) * (mass / 12.0);
-    let rot = nalgebra::Rotation3::from_euler_angles(r.random_range(-3.0..3.0), r.random_range(-1.5..1.5), r.random_range(-3.0..3.0));
+    let (a, b, c): (f64, f64, f64) = (
+        r.random_range(0.05..0.5),
+        r.random_range(0.05..0.5),
+        r.random_range(0.05..0.5),
+    );
+    let diag = Matrix3::from_diagonal(&Vector3::new(b * b + c * c, a * a + c * c, a * a + b * b))
+        * (mass / 12.0);
+    let rot = nalgebra::Rotation3::from_euler_angles(
+        r.random_range(-3.0..3.0),
+        r.random_range(-1.5..1.5),
+        r.random_range(-3.0..3.0),
+    );
     Inertia {
         mass,
-        com: Vector3::new(r.random_range(-0.2..0.2), r.random_range(-0.2..0.2), r.random_range(-0.2..0.2)),
+        com: Vector3::new(
+            r.random_range(-0.2..0.2),
+            r.random_range(-0.2..0.2),
+            r.random_range(-0.2..0.2),
+        ),
         inertia: rot.matrix() * diag * rot.matrix().transpose(),
     }
 }
@@ -124,9 +160,9 @@ fn against_generic<const N: usize>(model: &Model, l: &Lowered, seed: u64) {
         j.inertia = random_inertia(&mut r);
     }
     let pi = model_params(&other);
-    let robot = GenericRobot::<N>::new(other.clone(), None).or_else(|_| {
-        GenericRobot::<N>::new(other.clone(), Some(other.tip_candidates()[0]))
-    }).unwrap();
+    let robot = GenericRobot::<N>::new(other.clone(), None)
+        .or_else(|_| GenericRobot::<N>::new(other.clone(), Some(other.tip_candidates()[0])))
+        .unwrap();
     for _ in 0..10 {
         let s = state(model, &mut r);
         let (q, qd, qdd) = (
@@ -136,7 +172,10 @@ fn against_generic<const N: usize>(model: &Model, l: &Lowered, seed: u64) {
         );
         let ctx = &model.source;
         let id = eval(l, "inverse_dynamics_with", &[&pi, &s.q, &s.qd, &s.qdd]);
-        assert!(rel(&id, robot.inverse_dynamics(&q, &qd, &qdd).as_slice()) < 1e-10, "{ctx}: ID");
+        assert!(
+            rel(&id, robot.inverse_dynamics(&q, &qd, &qdd).as_slice()) < 1e-10,
+            "{ctx}: ID"
+        );
         let y = eval(l, "regressor", &[&s.q, &s.qd, &s.qdd]);
         assert!(rel(&times(&y, N, &pi), &id) < 1e-10, "{ctx}: Y·π ≠ ID(π)");
         let m = eval(l, "mass_matrix_with", &[&pi, &s.q]);
@@ -154,7 +193,10 @@ fn against_generic<const N: usize>(model: &Model, l: &Lowered, seed: u64) {
 fn parametric_functions_with_other_parameters_equal_the_generic_runtime() {
     for (k, model) in models().into_iter().enumerate() {
         let l = lower(&model, &options(&model)).unwrap();
-        dispatch_dof!(model.dof(), against_generic::<N>(&model, &l, 300 + k as u64));
+        dispatch_dof!(
+            model.dof(),
+            against_generic::<N>(&model, &l, 300 + k as u64)
+        );
     }
 }
 
@@ -175,21 +217,35 @@ fn base_parameters_have_the_known_counts_full_rank_and_the_same_torques() {
         let l = lower(&model, &options(&model)).unwrap();
         let base = l.base_params.clone().unwrap();
         let (n, b) = (model.dof(), base.columns.len());
-        let pi: Vec<f64> = model_params(&model).iter().map(|x| x * r.random_range(0.5..1.5)).collect();
-        let beta: Vec<f64> = base.map.iter().map(|row| row.iter().zip(&pi).map(|(a, p)| a * p).sum()).collect();
+        let pi: Vec<f64> = model_params(&model)
+            .iter()
+            .map(|x| x * r.random_range(0.5..1.5))
+            .collect();
+        let beta: Vec<f64> = base
+            .map
+            .iter()
+            .map(|row| row.iter().zip(&pi).map(|(a, p)| a * p).sum())
+            .collect();
         let mut stacked = Vec::new();
         for _ in 0..(4 * b).div_ceil(n).max(4) {
             let s = state(&model, &mut r);
             let y = eval(&l, "regressor", &[&s.q, &s.qd, &s.qdd]);
             let yb = eval(&l, "base_regressor", &[&s.q, &s.qd, &s.qdd]);
             let ctx = &model.source;
-            assert!(rel(&times(&yb, n, &beta), &times(&y, n, &pi)) < 1e-9, "{ctx}: Y_b β ≠ Y π");
+            assert!(
+                rel(&times(&yb, n, &beta), &times(&y, n, &pi)) < 1e-9,
+                "{ctx}: Y_b β ≠ Y π"
+            );
             stacked.extend(yb);
         }
         let rows = stacked.len() / b;
         let svd = DMatrix::from_row_slice(rows, b, &stacked).svd(false, false);
         let (min, max) = (svd.singular_values.min(), svd.singular_values.max());
-        assert!(min > 1e-7 * max, "{}: base regressor rank-deficient ({min:e} / {max:e})", model.source);
+        assert!(
+            min > 1e-7 * max,
+            "{}: base regressor rank-deficient ({min:e} / {max:e})",
+            model.source
+        );
     }
 }
 
@@ -201,10 +257,22 @@ fn a_module_with_parameters_compiles() {
     let src = dir.path().join("ur5e_params.rs");
     std::fs::write(&src, &module.source).unwrap();
     let out = Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
-        .args(["--edition", "2021", "--crate-type", "lib", "-D", "warnings", "--out-dir"])
+        .args([
+            "--edition",
+            "2021",
+            "--crate-type",
+            "lib",
+            "-D",
+            "warnings",
+            "--out-dir",
+        ])
         .arg(dir.path())
         .arg(&src)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
