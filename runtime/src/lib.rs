@@ -26,6 +26,7 @@ pub mod crba;
 pub mod energy;
 pub mod forward_dynamics;
 pub mod generic;
+pub mod identify;
 pub mod ik;
 pub mod kinematics;
 pub mod rnea;
