@@ -7,6 +7,7 @@ mod args;
 mod circle;
 mod controller;
 mod generate;
+mod identify;
 mod ik;
 mod info;
 mod plot;
@@ -34,6 +35,8 @@ enum Command {
     Circle(circle::CircleArgs),
     /// Hold a pose under PD/PID/computed torque with exact and imperfect gravity models.
     Simulate(simulate::SimulateArgs),
+    /// Identify the base inertial parameters: a simulated experiment, or --data CSV.
+    Identify(identify::IdentifyArgs),
 }
 
 /// `--coriolis`: how the Coriolis matrix is formed.
@@ -108,5 +111,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Ik(a) => ik::run(a),
         Command::Circle(a) => circle::run(a),
         Command::Simulate(a) => simulate::run(a),
+        Command::Identify(a) => identify::run(a),
     }
 }
