@@ -6,8 +6,8 @@
 //! - [`model`] (`symdyn-model`): the robot [`Model`](model::Model) from URDF,
 //!   joint models, spatial algebra, model errors;
 //! - [`runtime`] (`symdyn-runtime`): the [`Kinematics`](runtime::Kinematics) /
-//!   [`Dynamics`](runtime::Dynamics) traits, generic RNE/CRBA, IK, control and
-//!   simulation;
+//!   [`Dynamics`](runtime::Dynamics) traits, generic RNE/CRBA, IK, control,
+//!   simulation and parameter identification;
 //! - [`codegen`] (`symdyn-codegen`): Model → expression graph → Rust source,
 //!   and the [`Builder`](codegen::Builder) for `build.rs`;
 //! - [`generated`] (`symdyn-generated`): the bundled robots' generated modules.

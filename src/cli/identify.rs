@@ -325,7 +325,7 @@ fn recorded(
         }
     );
     o += &format!(
-        "estimate: weighted least squares, σ_j from an unweighted fit's residuals; condition number {:.3e}\n\n",
+        "estimate: weighted least squares, σ_j from the residuals of each joint's own fit; condition number {:.3e}\n\n",
         est.condition
     );
     let units = units(model);
@@ -396,7 +396,13 @@ fn joint_table(o: &mut String, title: &str, nv: usize, rows: &[(&str, Vec<f64>)]
     for (name, values) in rows {
         *o += &format!("  {name:<32}");
         for v in values {
-            *o += &format!("{v:>10.4}");
+            // Four decimals, or four significant digits for small values.
+            let cell = if *v == 0.0 || v.abs() >= 0.01 {
+                format!("{v:.4}")
+            } else {
+                format!("{v:.3e}")
+            };
+            *o += &format!("{cell:>10}");
         }
         *o += "\n";
     }
@@ -423,6 +429,7 @@ fn parameter_table(
         let others = base.map[k].iter().filter(|&&v| v != 0.0).count() - 1;
         let name = match others {
             0 => name.clone(),
+            1 => format!("{} (+ 1 term)", param_name(base.columns[k])),
             n => format!("{} (+ {n} terms)", param_name(base.columns[k])),
         };
         *o += &format!(

@@ -168,7 +168,7 @@ pub fn least_squares(
             expected: rows,
         });
     }
-    if nv == 0 || rows % nv != 0 {
+    if nv == 0 || !rows.is_multiple_of(nv) {
         return Err(IdentifyError::InvalidValue(format!(
             "{rows} rows are not whole samples of {nv} joints"
         )));

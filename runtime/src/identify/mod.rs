@@ -128,7 +128,7 @@ pub fn with_payload(
     com: Vector3<f64>,
     inertia: Matrix3<f64>,
 ) -> Result<(), IdentifyError> {
-    if params.is_empty() || params.len() % 10 != 0 {
+    if params.is_empty() || !params.len().is_multiple_of(10) {
         return Err(IdentifyError::ParamLength(params.len()));
     }
     let body = params.len() / 10 - 1;
