@@ -571,17 +571,8 @@ fn build_forward_dynamics_with(l: &mut Lowering, tip: usize) -> Result<Vec<Id>, 
     })
 }
 
-/// The base parameters of a model: which columns of the regressor are
-/// independent, and how the standard parameters combine into them.
-#[derive(Clone, Debug)]
-pub struct BaseParams {
-    /// Regressor columns (standard parameter indices) of the base parameters.
-    pub columns: Vec<usize>,
-    /// `β = map · π`: one row per base parameter over the standard ones.
-    pub map: Vec<Vec<f64>>,
-    /// Each base parameter as a readable combination, e.g. `Izz_0 + 0.5·m_1`.
-    pub names: Vec<String>,
-}
+/// The base parameters of a model (`symdyn_model::params::BaseParams`).
+pub use symdyn_model::params::BaseParams;
 
 /// The state of one lowering: the graph, the options the builders need, and
 /// the quantities several functions share, each built on first use.
