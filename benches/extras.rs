@@ -13,11 +13,12 @@ use std::time::Duration;
 use criterion::Criterion;
 use symdyn::runtime::{Dynamics, GenericRobot, JointVector, Model};
 
-#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+// Whole modules are included; a bench uses a few functions of each.
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
 mod ur5e {
     include!(concat!(env!("OUT_DIR"), "/ur5e_extras.rs"));
 }
-#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
 mod panda {
     include!(concat!(env!("OUT_DIR"), "/panda_extras.rs"));
 }

@@ -47,6 +47,7 @@ pub mod inertia;
 pub mod joint;
 #[cfg(feature = "std")]
 pub mod model;
+#[cfg(feature = "std")]
 pub mod params;
 pub mod spatial;
 #[cfg(feature = "testing")]

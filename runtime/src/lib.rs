@@ -51,6 +51,7 @@ pub mod energy;
 pub mod forward_dynamics;
 #[cfg(feature = "std")]
 pub mod generic;
+#[cfg(feature = "std")]
 pub mod identify;
 pub mod ik;
 #[cfg(feature = "std")]
