@@ -15,14 +15,16 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use symdyn::generated::{Panda, Ur5e};
-use symdyn::runtime::control::{Reference, ScaledGravity, WithPayload};
+use symdyn::runtime::control::{Reference, ScaledGravity};
+use symdyn::runtime::identify::with_payload_at;
 use symdyn::runtime::simulate::{Sample, SimConfig, SimError, Simulator, State};
 use symdyn::runtime::trajectory::{
     CartesianPath, Circle, JointPath, PathError, PathOptions, Plane, pose_error, solve_path,
 };
 use symdyn::runtime::{Dynamics, JointVector, Kinematics, so3};
+use symdyn::runtime::{GenericRobot, Inertia, Model, SpatialInertia};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_count};
@@ -361,6 +363,42 @@ struct Run<const N: usize> {
 /// The PID integral gain of `circle`, in units of `M_ii ω³`.
 const PID_KI: f64 = 0.25;
 
+/// `model` with a point mass `mass` at the origin of link `tip`, added to the
+/// last body's inertial parameters, as a generic robot.
+fn payload_plant<const N: usize>(
+    model: &Model,
+    tip: &str,
+    mass: f64,
+) -> Result<GenericRobot<N>, CliError> {
+    let mut params = symdyn::model::params::model_params(model);
+    with_payload_at(
+        model,
+        &mut params,
+        tip,
+        mass,
+        Vector3::zeros(),
+        Matrix3::zeros(),
+    )?;
+    let mut heavier = model.clone();
+    for (b, joint) in heavier.joints.iter_mut().enumerate() {
+        let p: [f64; 10] = params[10 * b..10 * b + 10].try_into().expect("10 per body");
+        let s = SpatialInertia::from_params(&p);
+        // Back to (m, c, I_c): I_c = I_o − m (|c|² 1 − c cᵀ).
+        let com = if s.mass > 0.0 {
+            s.first_moment / s.mass
+        } else {
+            Vector3::zeros()
+        };
+        let shift = (Matrix3::identity() * com.norm_squared() - com * com.transpose()) * s.mass;
+        joint.inertia = Inertia {
+            mass: s.mass,
+            com,
+            inertia: s.rotational - shift,
+        };
+    }
+    Ok(GenericRobot::<N>::new(heavier, Some(tip))?)
+}
+
 /// Simulates the plant (with the payload) under the chosen controller (with
 /// the scaled gravity model) from rest at the first path point.
 fn simulate<const N: usize, R>(
@@ -373,7 +411,18 @@ fn simulate<const N: usize, R>(
 where
     R: Dynamics<N> + Clone,
 {
-    let plant = WithPayload::new(robot.clone(), a.payload);
+    // The payload enters the plant through its inertial parameters (the
+    // parametric path: `identify::with_payload_at` on the tip link), so the
+    // plant is the generic runtime over the modified model.
+    let with_payload = if a.payload != 0.0 {
+        Some(payload_plant::<N>(&info.model, &info.tip, a.payload)?)
+    } else {
+        None
+    };
+    let plant: &dyn Dynamics<N> = match &with_payload {
+        Some(p) => p,
+        None => robot,
+    };
     let model = ScaledGravity::new(robot.clone(), a.gravity_scale);
     let q0 = path.q[0];
     let tuning = Tuning {
@@ -390,7 +439,7 @@ where
         torque_limit: limits,
         ..SimConfig::default()
     };
-    let sim = Simulator::new(&plant, config)?;
+    let sim = Simulator::new(plant, config)?;
     let duration = a.period + a.settle;
     let steps = sim.steps(duration);
     let mut rows: Vec<Row<N>> = Vec::with_capacity(steps + 1);

@@ -20,6 +20,8 @@ pub struct RobotInfo<const N: usize> {
     pub effort: JointVector<N>,
     /// Default IK seed.
     pub seed: JointVector<N>,
+    /// The robot's model (for a plant with other inertial parameters).
+    pub model: Model,
 }
 
 impl<const N: usize> RobotInfo<N> {
@@ -45,6 +47,7 @@ impl<const N: usize> RobotInfo<N> {
             })
         });
         Self {
+            model: model.clone(),
             name: model.name.clone(),
             tip: tip.to_string(),
             effort,
