@@ -17,7 +17,7 @@ use symdyn::runtime::identify::{
     with_payload_at,
 };
 use symdyn::runtime::ik::SplitMix64;
-use symdyn::runtime::testing::{RandomRobotSpec, random_model, rng};
+use symdyn::runtime::testing::{RandomRobotSpec, random_inertia, random_model, rng};
 use symdyn::runtime::{Dynamics, GenericRobot, Inertia, JointVector, Model, dispatch_dof};
 
 mod common;
@@ -74,37 +74,11 @@ fn times(y: &nalgebra::DMatrix<f64>, pi: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// A random physical body: mass, centre of mass, a rotated box inertia.
-fn random_inertia(r: &mut impl Rng) -> Inertia {
-    let mass = r.random_range(0.2..5.0);
-    let (a, b, c): (f64, f64, f64) = (
-        r.random_range(0.05..0.5),
-        r.random_range(0.05..0.5),
-        r.random_range(0.05..0.5),
-    );
-    let diag = Matrix3::from_diagonal(&Vector3::new(b * b + c * c, a * a + c * c, a * a + b * b))
-        * (mass / 12.0);
-    let rot = nalgebra::Rotation3::from_euler_angles(
-        r.random_range(-3.0..3.0),
-        r.random_range(-1.5..1.5),
-        r.random_range(-3.0..3.0),
-    );
-    Inertia {
-        mass,
-        com: Vector3::new(
-            r.random_range(-0.2..0.2),
-            r.random_range(-0.2..0.2),
-            r.random_range(-0.2..0.2),
-        ),
-        inertia: rot.matrix() * diag * rot.matrix().transpose(),
-    }
-}
-
 fn against_rnea<const N: usize>(model: &Model, seed: u64) {
     let mut r = rng(seed);
     let mut other = model.clone();
     for j in &mut other.joints {
-        j.inertia = random_inertia(&mut r);
+        j.inertia = random_inertia(&mut r, (0.2, 5.0));
     }
     let ctx = &model.source;
     for m in [model, &other] {

@@ -6,12 +6,12 @@
 use std::path::Path;
 use std::process::Command;
 
-use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra::DMatrix;
 use rand::Rng;
 use symdyn::codegen::params::model_params;
 use symdyn::codegen::{Lowered, Options, generate, lower};
-use symdyn::runtime::testing::{RandomRobotSpec, random_model, rng};
-use symdyn::runtime::{Dynamics, GenericRobot, Inertia, JointVector, Model, dispatch_dof};
+use symdyn::runtime::testing::{RandomRobotSpec, random_inertia, random_model, rng};
+use symdyn::runtime::{Dynamics, GenericRobot, JointVector, Model, dispatch_dof};
 
 fn bundled(name: &str) -> Model {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/robots");
@@ -127,37 +127,11 @@ fn regressor_times_params_is_inverse_dynamics_and_the_with_forms_are_the_constan
     }
 }
 
-/// A random physical body: mass, centre of mass, a rotated box inertia.
-fn random_inertia(r: &mut impl Rng) -> Inertia {
-    let mass = r.random_range(0.2..5.0);
-    let (a, b, c): (f64, f64, f64) = (
-        r.random_range(0.05..0.5),
-        r.random_range(0.05..0.5),
-        r.random_range(0.05..0.5),
-    );
-    let diag = Matrix3::from_diagonal(&Vector3::new(b * b + c * c, a * a + c * c, a * a + b * b))
-        * (mass / 12.0);
-    let rot = nalgebra::Rotation3::from_euler_angles(
-        r.random_range(-3.0..3.0),
-        r.random_range(-1.5..1.5),
-        r.random_range(-3.0..3.0),
-    );
-    Inertia {
-        mass,
-        com: Vector3::new(
-            r.random_range(-0.2..0.2),
-            r.random_range(-0.2..0.2),
-            r.random_range(-0.2..0.2),
-        ),
-        inertia: rot.matrix() * diag * rot.matrix().transpose(),
-    }
-}
-
 fn against_generic<const N: usize>(model: &Model, l: &Lowered, seed: u64) {
     let mut r = rng(seed);
     let mut other = model.clone();
     for j in &mut other.joints {
-        j.inertia = random_inertia(&mut r);
+        j.inertia = random_inertia(&mut r, (0.2, 5.0));
     }
     let pi = model_params(&other);
     let robot = GenericRobot::<N>::new(other.clone(), None)

@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use symdyn_model::error::OneLine;
+use symdyn_model::error::write_located;
 use symdyn_model::{ModelError, ModelErrorKind};
 
 /// Why the generator refused.
@@ -70,13 +70,7 @@ impl From<ModelError> for GenerateError {
 
 impl fmt::Display for GenerateError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}: {}: {}",
-            OneLine(&self.file),
-            OneLine(&self.element),
-            OneLine(&self.problem)
-        )
+        write_located(f, &self.file, &self.element, &self.problem)
     }
 }
 

@@ -83,13 +83,7 @@ impl fmt::Display for ModelError {
     /// One line: control characters (a newline in a link name, say) and
     /// invisible direction overrides are shown escaped, never printed raw.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}: {}: {}",
-            OneLine(&self.file),
-            OneLine(&self.element),
-            OneLine(&self.problem)
-        )
+        write_located(f, &self.file, &self.element, &self.problem)
     }
 }
 
@@ -112,13 +106,7 @@ pub struct ModelWarning {
 
 impl fmt::Display for ModelWarning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}: {}: {}",
-            OneLine(&self.file),
-            OneLine(&self.element),
-            OneLine(&self.problem)
-        )
+        write_located(f, &self.file, &self.element, &self.problem)
     }
 }
 
@@ -126,6 +114,23 @@ impl From<ModelWarning> for ModelError {
     fn from(w: ModelWarning) -> Self {
         ModelError::new(w.file, w.element, w.kind, w.problem)
     }
+}
+
+/// Writes `FILE: ELEMENT: PROBLEM` on one line (see [`OneLine`]): the shape
+/// of every symdyn error and warning.
+pub fn write_located(
+    f: &mut fmt::Formatter<'_>,
+    file: &str,
+    element: &str,
+    problem: &str,
+) -> fmt::Result {
+    write!(
+        f,
+        "{}: {}: {}",
+        OneLine(file),
+        OneLine(element),
+        OneLine(problem)
+    )
 }
 
 /// Text shown on one line: control and bidirectional-override characters

@@ -32,6 +32,7 @@ use nalgebra::{Matrix3, SVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use crate::inertia::Inertia;
 use crate::model::Model;
 use crate::transform::RigidTransform;
 
@@ -249,12 +250,11 @@ fn random_axis<R: Rng + ?Sized>(rng: &mut R) -> [f64; 3] {
     }
 }
 
-/// An `<inertial>` element: a solid box of random size and mass, rotated by a
-/// random rotation inside a random inertial frame.
-fn random_inertial<R: Rng + ?Sized>(rng: &mut R, (lo, hi): (f64, f64)) -> String {
-    let m = rng.random_range(lo..=hi);
+/// The rotational inertia of a solid box of mass `m`, random size, in a
+/// random orientation: physical, and a box's principal moments satisfy the
+/// triangle inequality with margin.
+fn random_box<R: Rng + ?Sized>(rng: &mut R, m: f64) -> Matrix3<f64> {
     let [a, b, c] = [(); 3].map(|_| rng.random_range(0.02..0.4));
-    // A box's principal moments satisfy the triangle inequality with margin.
     let d = Matrix3::from_diagonal(&nalgebra::Vector3::new(
         m * (b * b + c * c) / 12.0,
         m * (a * a + c * c) / 12.0,
@@ -262,7 +262,24 @@ fn random_inertial<R: Rng + ?Sized>(rng: &mut R, (lo, hi): (f64, f64)) -> String
     ));
     let spin = [(); 3].map(|_| rng.random_range(-PI..=PI));
     let r = RigidTransform::from_rpy_xyz(spin, [0.0; 3]).rotation;
-    let i = r * d * r.transpose();
+    r * d * r.transpose()
+}
+
+/// A random physical body: mass in `[lo, hi]`, centre of mass within 0.2 m
+/// of the body origin on each axis, a rotated solid-box inertia (as in the
+/// random URDFs), for tests that give a model other parameters.
+pub fn random_inertia<R: Rng + ?Sized>(rng: &mut R, (lo, hi): (f64, f64)) -> Inertia {
+    let mass = rng.random_range(lo..=hi);
+    let inertia = random_box(rng, mass);
+    let com = nalgebra::Vector3::from_fn(|_, _| rng.random_range(-0.2..=0.2));
+    Inertia { mass, com, inertia }
+}
+
+/// An `<inertial>` element: a solid box of random size and mass, rotated by a
+/// random rotation inside a random inertial frame.
+fn random_inertial<R: Rng + ?Sized>(rng: &mut R, (lo, hi): (f64, f64)) -> String {
+    let m = rng.random_range(lo..=hi);
+    let i = random_box(rng, m);
     let (rpy, xyz) = random_origin(rng, 0.2);
     format!(
         "    <inertial>\n      <origin xyz=\"{}\" rpy=\"{}\"/>\n      <mass value=\"{m}\"/>\n      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>\n",
