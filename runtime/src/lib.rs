@@ -60,6 +60,8 @@ pub mod kinematics;
 mod math;
 #[cfg(feature = "std")]
 pub mod rnea;
+#[cfg(feature = "std")]
+pub mod rnea_derivatives;
 pub mod robot;
 pub mod simulate;
 pub mod so3;
