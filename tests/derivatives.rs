@@ -24,6 +24,9 @@ fn models() -> Vec<Model> {
         .iter()
         .map(|n| Model::from_urdf_file(dir.join(format!("{n}.urdf"))).unwrap())
         .collect();
+    // Mimic joints (a gripper's two fingers, one coordinate).
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    out.push(Model::from_urdf_file(data.join("gripper_arm.urdf")).unwrap());
     let mut r = rng(91);
     for dof in [1, 3, 5, 7] {
         out.push(random_model(&mut r, &RandomRobotSpec::chain(dof)));

@@ -19,7 +19,7 @@ use crate::expr::Input;
 use crate::kinematics::SymModel;
 use crate::params::InertialParams;
 use crate::signature::{Arg, Dim};
-use crate::{CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea};
+use crate::{CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea, rnea_derivatives};
 
 /// Computes a function's outputs, flattened row-major in the order of its
 /// shape; `tip` indexes [`Lowering::tips`] (0 for robot-wide functions).
@@ -281,9 +281,9 @@ functions! {
         doc: &[" `∂g/∂q`, row-major `[i][j] = ∂g_i/∂q_j`."],
         build: |l, _| {
             let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
-            let gravity = l.gravity;
-            let g = rnea::rnea(&mut l.sm, &zeros, &zeros, &gravity);
-            Ok(jacobian_of(l, &g, &[Arg::Q]))
+            let mut dq = inverse_dynamics_derivatives(l, &zeros, &zeros);
+            dq.truncate(l.sm.model.nv() * l.sm.model.nq());
+            Ok(dq)
         },
     },
     /// `inverse_dynamics_derivatives`.
@@ -295,12 +295,11 @@ functions! {
         shape: &[&[Dim::Nv, Dim::Nq], &[Dim::Nv, Dim::Nv]],
         doc: &[
             " `(∂τ/∂q, ∂τ/∂q̇)` of [`inverse_dynamics`], row-major `[i][j] = ∂τ_i/∂x_j`",
-            " (`∂τ/∂q̈` is [`mass_matrix`]). Forward-mode derivatives of the unrolled RNE.",
+            " (`∂τ/∂q̈` is [`mass_matrix`]).",
         ],
         build: |l, _| {
-            let (qd, qdd, gravity) = (l.sm.qd.clone(), l.sm.qdd.clone(), l.gravity);
-            let tau = rnea::rnea(&mut l.sm, &qd, &qdd, &gravity);
-            Ok(jacobian_of(l, &tau, &[Arg::Q, Arg::Qd]))
+            let (qd, qdd) = (l.sm.qd.clone(), l.sm.qdd.clone());
+            Ok(inverse_dynamics_derivatives(l, &qd, &qdd))
         },
     },
     /// `forward_dynamics_derivatives`.
@@ -312,12 +311,8 @@ functions! {
         shape: &[&[Dim::Nv, Dim::Nq], &[Dim::Nv, Dim::Nv], &[Dim::Nv, Dim::Nv]],
         doc: &[
             " `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`forward_dynamics`], row-major; `∂q̈/∂τ = M⁻¹`.",
-            " Forward-mode derivatives of the unrolled `Lᵀ D L` solve.",
         ],
-        build: |l, tip| {
-            let fd = build_forward_dynamics(l, tip)?;
-            Ok(jacobian_of(l, &fd, &[Arg::Q, Arg::Qd, Arg::Tau]))
-        },
+        build: build_forward_dynamics_derivatives,
     },
     /// `regressor`.
     Regressor => {
@@ -498,6 +493,77 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
     Ok(x)
 }
 
+/// `(∂τ/∂q, ∂τ/∂q̇)` at `(q, qd, qdd)`, concatenated: the RSS 2018
+/// recursions or forward-mode differentiation of the unrolled RNE, whichever
+/// has fewer operations for this robot (noted in the function's docs).
+fn inverse_dynamics_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let gravity = l.gravity;
+    let tau = rnea::rnea(&mut l.sm, qd, qdd, &gravity);
+    let forward = jacobian_of(l, &tau, &[Arg::Q, Arg::Qd]);
+    let analytic = analytic_id_derivatives(l, qd, qdd);
+    l.cheaper(
+        ("the RSS 2018 recursions", analytic),
+        ("forward-mode differentiation of the unrolled RNE", forward),
+    )
+}
+
+/// `(∂τ/∂q, ∂τ/∂q̇)` by the RSS 2018 recursions, with `qdd` held fixed (it
+/// may be an expression of `q`, as forward dynamics' `q̈` is).
+fn analytic_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let gravity = l.gravity;
+    let (mut dq, dqd) = rnea_derivatives::rnea_derivatives(&mut l.sm, qd, qdd, &gravity);
+    dq.extend(dqd);
+    dq
+}
+
+/// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)`: forward-mode differentiation of the unrolled
+/// solve, or `∂q̈/∂x = −M⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` with the emitted
+/// factorisation of `M`, whichever has fewer operations.
+fn build_forward_dynamics_derivatives(
+    l: &mut Lowering,
+    tip: usize,
+) -> Result<Vec<Id>, GenerateError> {
+    let fd = build_forward_dynamics(l, tip)?;
+    let forward = jacobian_of(l, &fd, &[Arg::Q, Arg::Qd, Arg::Tau]);
+    let (nv, nq) = (l.sm.model.nv(), l.sm.model.nq());
+    let qd = l.sm.qd.clone();
+    let did = analytic_id_derivatives(l, &qd, &fd);
+    let m = l.mass_matrix();
+    // Columns of −∂τ/∂q, −∂τ/∂q̇ and of the identity, each solved with M.
+    let mut columns: Vec<Vec<Id>> = Vec::with_capacity(nq + 2 * nv);
+    for (offset, width) in [(0, nq), (nv * nq, nv)] {
+        for c in 0..width {
+            let rhs: Vec<Id> = (0..nv)
+                .map(|r| l.sm.g.neg(did[offset + r * width + c]))
+                .collect();
+            columns.push(rhs);
+        }
+    }
+    for c in 0..nv {
+        let (zero, one) = (l.sm.g.zero(), l.sm.g.one());
+        columns.push((0..nv).map(|r| if r == c { one } else { zero }).collect());
+    }
+    let solved: Vec<Vec<Id>> = columns
+        .iter()
+        .map(|rhs| {
+            forward_dynamics::solve_mass_matrix(&mut l.sm, &m, rhs)
+                .expect("forward_dynamics has checked the pivots")
+        })
+        .collect();
+    let mut by_solve = Vec::with_capacity(nv * (nq + 2 * nv));
+    let mut start = 0;
+    for width in [nq, nv, nv] {
+        for r in 0..nv {
+            by_solve.extend((start..start + width).map(|c| solved[c][r]));
+        }
+        start += width;
+    }
+    Ok(l.cheaper(
+        ("`−M⁻¹ ∂τ/∂x` with the RSS 2018 derivatives of the RNE and the `Lᵀ D L` factorisation of `M`", by_solve),
+        ("forward-mode differentiation of the unrolled `Lᵀ D L` solve", forward),
+    ))
+}
+
 /// `d/dt` of row-major expressions of `q` along `q̇` (forward mode).
 fn along_qd(l: &mut Lowering, of: &[Id]) -> Vec<Id> {
     let tangent: std::collections::HashMap<Input, Id> = (0..l.sm.model.nq())
@@ -592,6 +658,7 @@ pub struct Lowering<'m> {
     parametric_id: Option<Vec<Id>>,
     regressor: Option<Vec<Id>>,
     base_params: Option<BaseParams>,
+    notes: Vec<String>,
 }
 
 impl<'m> Lowering<'m> {
@@ -615,7 +682,32 @@ impl<'m> Lowering<'m> {
             parametric_id: None,
             regressor: None,
             base_params: None,
+            notes: Vec::new(),
         }
+    }
+
+    /// Of two formulations of the same outputs, the one with fewer
+    /// operations (the first on a tie), noting the choice for the docs.
+    pub fn cheaper(&mut self, a: (&str, Vec<Id>), b: (&str, Vec<Id>)) -> Vec<Id> {
+        let (ca, cb) = (
+            self.sm.g.op_count(&a.1).total(),
+            self.sm.g.op_count(&b.1).total(),
+        );
+        let (chosen, other, c_chosen, c_other) = if ca <= cb {
+            (a, b.0, ca, cb)
+        } else {
+            (b, a.0, cb, ca)
+        };
+        self.notes.push(format!(
+            " Formulation: {}, {c_chosen} operations against {c_other} for {other}.",
+            chosen.0
+        ));
+        chosen.1
+    }
+
+    /// The notes of the builders since the last call (doc lines).
+    pub fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
     }
 
     /// `τ(params, q, q̇, q̈)` with the parameters as inputs.

@@ -426,13 +426,19 @@ fn spec(
         .iter()
         .map(|line| line.replace("{suffix}", suffix).replace("{tip}", tip_doc))
         .collect();
+    let outputs = (def.build)(lowering, tip)?;
+    let notes = lowering.take_notes();
+    if !notes.is_empty() {
+        doc.push(String::new());
+        doc.extend(notes);
+    }
     doc.push(String::new());
     Ok(FnSpec {
         name: format!("{}{suffix}", def.name),
         doc,
         args: def.args.to_vec(),
         shape: def.shape.iter().map(|s| s.to_vec()).collect(),
-        outputs: (def.build)(lowering, tip)?,
+        outputs,
     })
 }
 

@@ -50,6 +50,7 @@ pub mod joint;
 pub mod kinematics;
 pub mod params;
 pub mod rnea;
+pub mod rnea_derivatives;
 pub mod signature;
 pub mod sincos;
 pub mod spatial;

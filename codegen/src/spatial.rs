@@ -105,6 +105,14 @@ impl SymForce {
             linear: g.vadd(&self.linear, &f.linear),
         }
     }
+
+    /// `self − f`.
+    pub fn sub(&self, g: &mut Graph, f: &SymForce) -> SymForce {
+        SymForce {
+            angular: g.vsub(&self.angular, &f.angular),
+            linear: g.vsub(&self.linear, &f.linear),
+        }
+    }
 }
 
 impl SymInertia {

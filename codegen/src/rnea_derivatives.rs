@@ -1,0 +1,224 @@
+//! Symbolic analytical derivatives of inverse dynamics, `∂τ/∂q` and `∂τ/∂q̇`:
+//! the recursions of Carpentier & Mansard (RSS 2018) in the base frame, the
+//! same as the runtime's `rnea_derivatives` (whose module documentation
+//! derives them), over the expression graph.
+//!
+//! In base coordinates a change of `q_j` moves the subtree of `j` rigidly, so
+//! each entry of the derivative matrices is one or two pairings of a
+//! per-joint motion (`S_j`, `dV_j`, `dA_j`) with a per-subtree force; nothing
+//! is carried from frame to frame per entry, as forward-mode differentiation
+//! of the body-frame RNE must. The per-body work is larger (base-frame
+//! inertias and their rates), so which formulation is cheaper depends on the
+//! robot: [`crate::functions`] emits the one with fewer operations.
+
+use nalgebra::Vector3;
+
+use crate::expr::{Graph, Id};
+use crate::kinematics::SymModel;
+use crate::spatial::{SymForce, SymInertia, SymMotion};
+use crate::sym::{SymOps, SymTransform};
+
+/// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` under `gravity`, each nv × nq
+/// (resp. nv × nv) row-major. `qd`, `qdd` are velocity-sized ids (zeros give
+/// the derivatives of gravity, or of the bias forces).
+pub fn rnea_derivatives(
+    sm: &mut SymModel,
+    qd: &[Id],
+    qdd: &[Id],
+    gravity: &Vector3<f64>,
+) -> (Vec<Id>, Vec<Id>) {
+    let n = sm.model.bodies();
+    let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
+    let mut s = Vec::with_capacity(n);
+    let mut v: Vec<SymMotion> = Vec::with_capacity(n);
+    let mut a: Vec<SymMotion> = Vec::with_capacity(n);
+    let mut dv = Vec::with_capacity(n);
+    let mut da = Vec::with_capacity(n);
+    let mut ic: Vec<SymInertia> = Vec::with_capacity(n);
+    let mut ic_rate: Vec<SymInertia> = Vec::with_capacity(n);
+    let mut momentum: Vec<SymForce> = Vec::with_capacity(n);
+    let mut force: Vec<SymForce> = Vec::with_capacity(n);
+    for i in 0..n {
+        let joint = sm.joint(i);
+        let pose = sm.pose[i];
+        let inertia = sm.inertia(i);
+        let g = &mut sm.g;
+        let (v_p, a_p) = match parents[i] {
+            Some(p) => (v[p], a[p]),
+            None => {
+                let base = SymMotion {
+                    angular: g.v3zero(),
+                    linear: g.v3c(&(-gravity)),
+                };
+                (SymMotion::zero(g), base)
+            }
+        };
+        let local = joint.motion_subspace(g);
+        let si = act_motion(g, &pose, &local);
+        let (qd_i, qdd_i) = (joint.rate(g, qd), joint.rate(g, qdd));
+        let s_qd = si.scale(g, qd_i);
+        v.push(v_p.add(g, &s_qd));
+        let dvi = cross(g, &v_p, &si);
+        let s_qdd = si.scale(g, qdd_i);
+        let dv_qd = dvi.scale(g, qd_i);
+        let t = a_p.add(g, &s_qdd);
+        a.push(t.add(g, &dv_qd));
+        let a_x_s = cross(g, &a_p, &si);
+        let v_x_dv = cross(g, &v_p, &dvi);
+        da.push(a_x_s.add(g, &v_x_dv));
+        dv.push(dvi);
+        s.push(si);
+        let world = pose.act_inertia(g, &inertia);
+        let p = world.mul_motion(g, &v[i]);
+        let ia = world.mul_motion(g, &a[i]);
+        force.push(v[i].add_cross_force(g, &ia, &p));
+        momentum.push(p);
+        ic_rate.push(inertia_rate(g, &world, &v[i]));
+        ic.push(world);
+    }
+    // Subtree sums: children follow their parents.
+    for i in (0..n).rev() {
+        if let Some(p) = parents[i] {
+            let g = &mut sm.g;
+            ic[p] = ic[p].add(g, &ic[i]);
+            ic_rate[p] = ic_rate[p].add(g, &ic_rate[i]);
+            momentum[p] = momentum[p].add(g, &momentum[i]);
+            force[p] = force[p].add(g, &force[i]);
+        }
+    }
+    // Body-level entries, then mapped to coordinates (a mimic joint's row and
+    // column go to its source's, times the multiplier).
+    let (nv, nq) = (sm.model.nv(), sm.model.nq());
+    let zero = sm.g.zero();
+    let mut dq = vec![zero; nv * nq];
+    let mut dqd = vec![zero; nv * nv];
+    let drivers: Vec<(usize, f64)> = (0..n).map(|i| sm.joint(i).driver()).collect();
+    let q_index: Vec<usize> = (0..n)
+        .map(|i| match &sm.model.joints[i].mimic {
+            Some(m) => m.idx_q,
+            None => sm.model.joints[i].idx_q,
+        })
+        .collect();
+    let g = &mut sm.g;
+    let mut put = |g: &mut Graph, row: usize, col: usize, eq: Id, eqd: Id| {
+        let ((r, ar), (c, ac)) = (drivers[row], drivers[col]);
+        let k = g.constant(ar * ac);
+        let (x, y) = (g.mul(k, eq), g.mul(k, eqd));
+        let iq = r * nq + q_index[col];
+        dq[iq] = g.add(dq[iq], x);
+        let iv = r * nv + c;
+        dqd[iv] = g.add(dqd[iv], y);
+    };
+    for j in 0..n {
+        let rho = ic[j].mul_motion(g, &s[j]);
+        let s_p = cross_force(g, &s[j], &momentum[j]);
+        let rate_s = ic_rate[j].mul_motion(g, &s[j]);
+        let beta = rate_s.sub(g, &s_p);
+        // Subtree-of-j forces for the rows of j and its ancestors.
+        let df_dq = {
+            let t1 = ic[j].mul_motion(g, &da[j]);
+            let t2 = ic_rate[j].mul_motion(g, &dv[j]);
+            let t = t1.add(g, &t2);
+            let t = dv[j].add_cross_force(g, &t, &momentum[j]);
+            s[j].add_cross_force(g, &t, &force[j])
+        };
+        let df_dqd = {
+            let two_dv = {
+                let two = g.constant(2.0);
+                dv[j].scale(g, two)
+            };
+            let t = ic[j].mul_motion(g, &two_dv);
+            let t = t.add(g, &rate_s);
+            t.add(g, &s_p)
+        };
+        let mut row = Some(j);
+        while let Some(r) = row {
+            let (eq, eqd) = (s[r].dot(g, &df_dq), s[r].dot(g, &df_dqd));
+            put(g, r, j, eq, eqd);
+            row = parents[r];
+        }
+        // Row j against its strict ancestors c.
+        let mut col = parents[j];
+        while let Some(c) = col {
+            let x = dv[c].dot(g, &beta);
+            let y = da[c].dot(g, &rho);
+            let eq = g.add(x, y);
+            let two = g.constant(2.0);
+            let x = dv[c].dot(g, &rho);
+            let x = g.mul(two, x);
+            let y = s[c].dot(g, &beta);
+            let eqd = g.add(x, y);
+            put(g, j, c, eq, eqd);
+            col = parents[c];
+        }
+    }
+    (dq, dqd)
+}
+
+/// A body-coordinates motion in base coordinates: `(R ω, R v + p × R ω)`.
+fn act_motion(g: &mut Graph, x: &SymTransform, m: &SymMotion) -> SymMotion {
+    let angular = g.mv(&x.r, &m.angular);
+    let rv = g.mv(&x.r, &m.linear);
+    let pxw = g.cross(&x.p, &angular);
+    SymMotion {
+        angular,
+        linear: g.vadd(&rv, &pxw),
+    }
+}
+
+/// Motion cross product `a × b = (ω_a × ω_b, ω_a × v_b + v_a × ω_b)`.
+fn cross(g: &mut Graph, a: &SymMotion, b: &SymMotion) -> SymMotion {
+    let angular = g.cross(&a.angular, &b.angular);
+    let wv = g.cross(&a.angular, &b.linear);
+    let vw = g.cross(&a.linear, &b.angular);
+    SymMotion {
+        angular,
+        linear: g.vadd(&wv, &vw),
+    }
+}
+
+/// Force cross product `m ×* f = (ω × n + v × f, ω × f)`.
+fn cross_force(g: &mut Graph, m: &SymMotion, f: &SymForce) -> SymForce {
+    let zero = SymForce::zero(g);
+    m.add_cross_force(g, &zero, f)
+}
+
+/// The rate of change `İ = v ×* I − I v×` of a base-frame inertia moving with
+/// `v = (ω, u)`: a massless inertia with first moment `ω × h + m u` and
+/// rotational part `ω× I_o − I_o ω× − (h uᵀ + u hᵀ) + 2 (u·h) 1`.
+fn inertia_rate(g: &mut Graph, c: &SymInertia, v: &SymMotion) -> SymInertia {
+    let (w, u, h) = (&v.angular, &v.linear, &c.first_moment);
+    let wxh = g.cross(w, h);
+    let mu = g.vscale(c.mass, u);
+    let first_moment = g.vadd(&wxh, &mu);
+    // ω× I_o, row i: ω × (column j of I_o) gives column j of the product.
+    let cols: [[Id; 3]; 3] = std::array::from_fn(|j| {
+        let col = [c.rotational[0][j], c.rotational[1][j], c.rotational[2][j]];
+        g.cross(w, &col)
+    });
+    let uh = g.dot(u, h);
+    let two = g.constant(2.0);
+    let two_uh = g.mul(two, uh);
+    let zero = g.zero();
+    let mut rotational = [[zero; 3]; 3];
+    for i in 0..3 {
+        for j in i..3 {
+            // (ω× I_o)_ij + (ω× I_o)_ji − h_i u_j − u_i h_j.
+            let sym = g.add(cols[j][i], cols[i][j]);
+            let a = g.mul(h[i], u[j]);
+            let b = g.mul(u[i], h[j]);
+            let hu = g.add(a, b);
+            let mut e = g.sub(sym, hu);
+            if i == j {
+                e = g.add(e, two_uh);
+            }
+            rotational[i][j] = e;
+            rotational[j][i] = e;
+        }
+    }
+    SymInertia {
+        mass: zero,
+        first_moment,
+        rotational,
+    }
+}
