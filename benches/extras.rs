@@ -3,7 +3,8 @@
 //! ID (`inverse_dynamics_with(PARAMS, ..)`) and the regressor against the
 //! constant-folded ID and the generic runtime's RNE; the ID and FD
 //! derivatives against ID and FD and against central finite differences of
-//! the generated ID (2·2n calls), the naive choice.
+//! the generated ID (2·2n calls), the naive choice, and against the generic
+//! runtime's analytical derivatives (`rnea_derivatives`).
 //!
 //! `cargo bench -p symdyn-benches --bench extras`.
 
@@ -11,6 +12,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::Criterion;
+use symdyn::runtime::rnea_derivatives::rnea_derivatives;
 use symdyn::runtime::{Dynamics, GenericRobot, JointVector, Model};
 
 // Whole modules are included; a bench uses a few functions of each.
@@ -64,6 +66,18 @@ macro_rules! robot_benches {
         g.bench_function("inverse_dynamics_derivatives", |b| {
             b.iter(|| {
                 $m::inverse_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
+        let gravity = generic.gravity_vector();
+        g.bench_function("generic_rnea_derivatives", |b| {
+            b.iter(|| {
+                rnea_derivatives(
+                    generic.model(),
+                    &gravity,
+                    black_box(&gq),
+                    black_box(&gqd),
+                    black_box(&gqdd),
+                )
             })
         });
         g.bench_function("finite_differences_of_inverse_dynamics", |b| {

@@ -38,21 +38,37 @@ pub fn rnea_derivatives(
     let mut ic_rate: Vec<SymInertia> = Vec::with_capacity(n);
     let mut momentum: Vec<SymForce> = Vec::with_capacity(n);
     let mut force: Vec<SymForce> = Vec::with_capacity(n);
+    // Each root body's subtree in that body's frame at this configuration:
+    // the pairings are the same in any fixed frame, and this one spares every
+    // pose the root joint's rotation (and, for a vertical first axis, makes
+    // gravity constant).
+    let mut frame: Vec<SymTransform> = Vec::with_capacity(n);
     for i in 0..n {
         let joint = sm.joint(i);
-        let pose = sm.pose[i];
         let inertia = sm.inertia(i);
+        let local_x = sm.local[i];
         let g = &mut sm.g;
         let (v_p, a_p) = match parents[i] {
-            Some(p) => (v[p], a[p]),
+            Some(p) => {
+                let x = frame[p];
+                frame.push(g.compose(&x, &local_x));
+                (v[p], a[p])
+            }
             None => {
+                let one = g.one();
+                let zero = g.zero();
+                frame.push(SymTransform {
+                    r: [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
+                    p: [zero; 3],
+                });
                 let base = SymMotion {
                     angular: g.v3zero(),
                     linear: g.v3c(&(-gravity)),
                 };
-                (SymMotion::zero(g), base)
+                (SymMotion::zero(g), local_x.inv_act_motion(g, &base))
             }
         };
+        let pose = frame[i];
         let local = joint.motion_subspace(g);
         let si = act_motion(g, &pose, &local);
         let (qd_i, qdd_i) = (joint.rate(g, qd), joint.rate(g, qdd));
