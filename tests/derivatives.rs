@@ -146,3 +146,57 @@ fn derivatives_match_central_differences() {
         }
     }
 }
+
+/// The generated `∂τ/∂q`, `∂τ/∂q̇` against the generic runtime's analytical
+/// derivatives (`rnea_derivatives`, a separate implementation over
+/// nalgebra), on the bundled robots and random trees without mimic joints.
+/// Both are exact up to rounding, so the bound is 1e-9 of the scale.
+#[test]
+fn id_derivatives_match_the_generic_analytical_ones() {
+    use symdyn::runtime::JointVector;
+    use symdyn::runtime::rnea_derivatives::rnea_derivatives;
+    fn check<const N: usize>(model: &Model, l: &Lowered, r: &mut rand_chacha::ChaCha8Rng) {
+        let g = symdyn::runtime::nalgebra::Vector3::new(0.0, 0.0, -9.81);
+        for _ in 0..4 {
+            let q = JointVector::<N>::from_fn(|_, _| r.random_range(-2.0..2.0));
+            let qd = JointVector::<N>::from_fn(|_, _| r.random_range(-1.5..1.5));
+            let qdd = JointVector::<N>::from_fn(|_, _| r.random_range(-3.0..3.0));
+            let want = rnea_derivatives(model, &g, &q, &qd, &qdd);
+            let got = eval(
+                l,
+                "inverse_dynamics_derivatives",
+                &[q.as_slice(), qd.as_slice(), qdd.as_slice()],
+            );
+            let row_major = |m: &symdyn::runtime::JointMatrix<N>| -> Vec<f64> {
+                (0..N)
+                    .flat_map(|i| (0..N).map(move |j| m[(i, j)]))
+                    .collect()
+            };
+            let mut expected = row_major(&want.dtau_dq);
+            expected.extend(row_major(&want.dtau_dqd));
+            let scale = expected.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            let err = got
+                .iter()
+                .zip(&expected)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(
+                err <= 1e-9 * scale,
+                "{}: generated and generic ∂ID differ by {err:e} (scale {scale:e})",
+                model.source
+            );
+        }
+    }
+    let mut r = rng(5);
+    for model in models()
+        .into_iter()
+        .filter(|m| m.mimic_joints().next().is_none())
+    {
+        let opts = Options {
+            tips: vec![model.tip_candidates()[0].to_string()],
+            derivatives: true,
+            ..Options::default()
+        };
+        let l = lower(&model, &opts).unwrap();
+        symdyn::runtime::dispatch_dof!(model.dof(), check::<N>(&model, &l, &mut r));
+    }
+}

@@ -21,14 +21,71 @@ use crate::sym::{SymOps, SymTransform};
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` under `gravity`, each nv × nq
 /// (resp. nv × nv) row-major. `qd`, `qdd` are velocity-sized ids (zeros give
 /// the derivatives of gravity, or of the bias forces).
+///
+/// The pairings are the same in any frame fixed at this configuration. Each
+/// root body's subtree is expressed in the frame of one body of its trunk
+/// (the chain from the root down to the first branching): a body in the
+/// middle of a chain keeps every pose short, the root spares the poses the
+/// root joint's rotation. Every depth along the trunks is built and the one
+/// with the fewest operations kept.
 pub fn rnea_derivatives(
     sm: &mut SymModel,
     qd: &[Id],
     qdd: &[Id],
     gravity: &Vector3<f64>,
 ) -> (Vec<Id>, Vec<Id>) {
+    let deepest = trunks(sm).iter().map(Vec::len).max().unwrap_or(1);
+    let mut best: Option<(usize, (Vec<Id>, Vec<Id>))> = None;
+    for depth in 0..deepest.min(MAX_FRAME_DEPTH) {
+        let out = in_trunk_frames(sm, qd, qdd, gravity, depth);
+        let mut all = out.0.clone();
+        all.extend(&out.1);
+        let ops = sm.g.op_count(&all).total();
+        if best.as_ref().is_none_or(|(b, _)| ops < *b) {
+            best = Some((ops, out));
+        }
+    }
+    best.expect("at least depth 0").1
+}
+
+/// Trunk depths tried by [`rnea_derivatives`], bounded because each try
+/// builds the whole derivative graph. On the UR5e and the Panda depth 0 or 1
+/// wins and every depth beyond 3 costs more than depth 0 (up to 1.8×).
+const MAX_FRAME_DEPTH: usize = 4;
+
+/// For each root body, its trunk: the root, then while the body has exactly
+/// one child, that child.
+fn trunks(sm: &SymModel) -> Vec<Vec<usize>> {
     let n = sm.model.bodies();
     let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
+    (0..n)
+        .filter(|&i| parents[i].is_none())
+        .map(|root| {
+            let mut trunk = vec![root];
+            loop {
+                let last = *trunk.last().expect("non-empty");
+                let mut c = (0..n).filter(|&c| parents[c] == Some(last));
+                match (c.next(), c.next()) {
+                    (Some(only), None) => trunk.push(only),
+                    _ => break trunk,
+                }
+            }
+        })
+        .collect()
+}
+
+/// [`rnea_derivatives`] with each root subtree in the frame of the body
+/// `depth` down its trunk (the trunk's last body if it is shorter).
+fn in_trunk_frames(
+    sm: &mut SymModel,
+    qd: &[Id],
+    qdd: &[Id],
+    gravity: &Vector3<f64>,
+    depth: usize,
+) -> (Vec<Id>, Vec<Id>) {
+    let n = sm.model.bodies();
+    let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
+    let (frame, base_acceleration) = frames(sm, gravity, depth);
     let mut s = Vec::with_capacity(n);
     let mut v: Vec<SymMotion> = Vec::with_capacity(n);
     let mut a: Vec<SymMotion> = Vec::with_capacity(n);
@@ -38,35 +95,16 @@ pub fn rnea_derivatives(
     let mut ic_rate: Vec<SymInertia> = Vec::with_capacity(n);
     let mut momentum: Vec<SymForce> = Vec::with_capacity(n);
     let mut force: Vec<SymForce> = Vec::with_capacity(n);
-    // Each root body's subtree in that body's frame at this configuration:
-    // the pairings are the same in any fixed frame, and this one spares every
-    // pose the root joint's rotation (and, for a vertical first axis, makes
-    // gravity constant).
-    let mut frame: Vec<SymTransform> = Vec::with_capacity(n);
     for i in 0..n {
         let joint = sm.joint(i);
         let inertia = sm.inertia(i);
-        let local_x = sm.local[i];
         let g = &mut sm.g;
         let (v_p, a_p) = match parents[i] {
-            Some(p) => {
-                let x = frame[p];
-                frame.push(g.compose(&x, &local_x));
-                (v[p], a[p])
-            }
-            None => {
-                let one = g.one();
-                let zero = g.zero();
-                frame.push(SymTransform {
-                    r: [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
-                    p: [zero; 3],
-                });
-                let base = SymMotion {
-                    angular: g.v3zero(),
-                    linear: g.v3c(&(-gravity)),
-                };
-                (SymMotion::zero(g), local_x.inv_act_motion(g, &base))
-            }
+            Some(p) => (v[p], a[p]),
+            None => (
+                SymMotion::zero(g),
+                base_acceleration[i].expect("roots have one"),
+            ),
         };
         let pose = frame[i];
         let local = joint.motion_subspace(g);
@@ -171,7 +209,72 @@ pub fn rnea_derivatives(
     (dq, dqd)
 }
 
-/// A body-coordinates motion in base coordinates: `(R ω, R v + p × R ω)`.
+/// Each body's frame in the frame of its root subtree's anchor (the body
+/// `depth` down the trunk), and, for each root body, the base acceleration
+/// `−g` in that frame.
+fn frames(
+    sm: &mut SymModel,
+    gravity: &Vector3<f64>,
+    depth: usize,
+) -> (Vec<SymTransform>, Vec<Option<SymMotion>>) {
+    let n = sm.model.bodies();
+    let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
+    let mut frame: Vec<Option<SymTransform>> = vec![None; n];
+    let mut base = vec![None; n];
+    let trunks = trunks(sm);
+    let g = &mut sm.g;
+    let (zero, one) = (g.zero(), g.one());
+    let identity = SymTransform {
+        r: [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
+        p: [zero; 3],
+    };
+    for trunk in trunks {
+        let anchor = trunk[depth.min(trunk.len() - 1)];
+        frame[anchor] = Some(identity);
+        // Up the trunk: parent = child ∘ (parent → child)⁻¹.
+        let mut m = anchor;
+        while let Some(p) = parents[m] {
+            let x = frame[m].expect("set on the way up");
+            let inv = inverse(g, &sm.local[m]);
+            frame[p] = Some(g.compose(&x, &inv));
+            m = p;
+        }
+        // The root's parent is the base: −g in base coordinates, carried
+        // into the root body's frame, then into the anchor's.
+        let a0 = SymMotion {
+            angular: g.v3zero(),
+            linear: g.v3c(&(-gravity)),
+        };
+        let in_root = sm.local[m].inv_act_motion(g, &a0);
+        let root_frame = frame[m].expect("set");
+        base[m] = Some(act_motion(g, &root_frame, &in_root));
+    }
+    // Everything else below its parent, parents first.
+    for i in 0..n {
+        if frame[i].is_none() {
+            let p = parents[i].expect("roots are anchored");
+            let x = frame[p].expect("parents first");
+            frame[i] = Some(g.compose(&x, &sm.local[i]));
+        }
+    }
+    (
+        frame.into_iter().map(|f| f.expect("every body")).collect(),
+        base,
+    )
+}
+
+/// `x⁻¹ = (Rᵀ, −Rᵀ p)`.
+fn inverse(g: &mut Graph, x: &SymTransform) -> SymTransform {
+    let r: [[Id; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| x.r[j][i]));
+    let rp = g.mv(&r, &x.p);
+    let zero = g.v3zero();
+    SymTransform {
+        r,
+        p: g.vsub(&zero, &rp),
+    }
+}
+
+/// A motion in the coordinates of the frame `x` maps from: `(R ω, R v + p × R ω)`.
 fn act_motion(g: &mut Graph, x: &SymTransform, m: &SymMotion) -> SymMotion {
     let angular = g.mv(&x.r, &m.angular);
     let rv = g.mv(&x.r, &m.linear);

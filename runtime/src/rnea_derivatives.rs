@@ -137,7 +137,9 @@ pub fn rnea_derivatives<const N: usize>(
         let s_p = s[j].cross_force(&momentum[j]);
         let rate_s = ic_rate[j] * s[j];
         let beta = rate_s - s_p;
-        let df_dq = ic[j] * da[j] + ic_rate[j] * dv[j] + dv[j].cross_force(&momentum[j])
+        let df_dq = ic[j] * da[j]
+            + ic_rate[j] * dv[j]
+            + dv[j].cross_force(&momentum[j])
             + s[j].cross_force(&force[j]);
         let df_dqd = ic[j] * dv[j] * 2.0 + rate_s + s_p;
         // Rows of j and of its ancestors i: S_i · (subtree-of-j quantities).

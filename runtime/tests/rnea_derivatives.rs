@@ -34,13 +34,18 @@ fn check<const N: usize>(model: &Model, seed: u64) {
             e[j] = h;
             let dq = (rnea(model, &g, &(q + e), &qd, &qdd) - rnea(model, &g, &(q - e), &qd, &qdd))
                 / (2.0 * h);
-            let dqd = (rnea(model, &g, &q, &(qd + e), &qdd)
-                - rnea(model, &g, &q, &(qd - e), &qdd))
+            let dqd = (rnea(model, &g, &q, &(qd + e), &qdd) - rnea(model, &g, &q, &(qd - e), &qdd))
                 / (2.0 * h);
             let eq = (d.dtau_dq.column(j) - dq).norm();
             let eqd = (d.dtau_dqd.column(j) - dqd).norm();
-            assert!(eq <= 1e-7 * scale, "∂τ/∂q column {j}: error {eq:e}, scale {scale}");
-            assert!(eqd <= 1e-7 * scale, "∂τ/∂q̇ column {j}: error {eqd:e}, scale {scale}");
+            assert!(
+                eq <= 1e-7 * scale,
+                "∂τ/∂q column {j}: error {eq:e}, scale {scale}"
+            );
+            assert!(
+                eqd <= 1e-7 * scale,
+                "∂τ/∂q̇ column {j}: error {eqd:e}, scale {scale}"
+            );
         }
     }
 }
