@@ -11,8 +11,10 @@ const ROBOTS: &[(&str, &[&str])] = &[
 
 fn main() {
     for (name, tips) in ROBOTS {
-        let mut builder =
-            symdyn_codegen::Builder::new(format!("robots/{name}.urdf")).module_name(name);
+        // With the derivatives: the runtime's `linearize` (iLQR, MPC) runs on them.
+        let mut builder = symdyn_codegen::Builder::new(format!("robots/{name}.urdf"))
+            .module_name(name)
+            .derivatives(true);
         for tip in *tips {
             builder = builder.tip(tip);
         }

@@ -4,8 +4,11 @@
 //! URDFs in `robots/` by `build.rs` on every `cargo build` that changes them.
 //! Each module (`planar2r`, `ur5e`, `panda`, `awkward`) is standalone code
 //! with the API of `symdyn-codegen`; each robot also has a unit struct
-//! implementing the runtime's [`Kinematics`](symdyn_runtime::Kinematics) and
-//! [`Dynamics`](symdyn_runtime::Dynamics) traits.
+//! implementing the runtime's [`Kinematics`](symdyn_runtime::Kinematics),
+//! [`Dynamics`](symdyn_runtime::Dynamics) and
+//! [`DynamicsDerivatives`](symdyn_runtime::linearize::DynamicsDerivatives)
+//! traits: the modules are generated with the derivatives
+//! (`Builder::derivatives(true)`).
 //!
 //! ```
 //! use symdyn_generated::{ur5e, Ur5e};
@@ -26,6 +29,7 @@ macro_rules! bundled {
             $(#[$doc])*
             pub struct $robot => $module
         );
+        symdyn_runtime::impl_generated_derivatives!($robot => $module);
     )*};
 }
 

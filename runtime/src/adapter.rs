@@ -143,6 +143,42 @@ macro_rules! impl_generated_robot {
     };
 }
 
+/// Implements [`DynamicsDerivatives`](crate::linearize::DynamicsDerivatives)
+/// for a struct of [`impl_generated_robot!`] whose module was generated with
+/// the derivatives (`Builder::derivatives(true)`, `--derivatives`), by the
+/// generated `forward_dynamics` and `forward_dynamics_derivatives`.
+///
+/// ```ignore
+/// symdyn_runtime::impl_generated_robot!(pub struct Ur5e => ur5e);
+/// symdyn_runtime::impl_generated_derivatives!(Ur5e => ur5e);
+/// ```
+#[macro_export]
+macro_rules! impl_generated_derivatives {
+    ($name:ident => $m:ident) => {
+        impl $crate::linearize::DynamicsDerivatives<{ $m::DOF }> for $name {
+            #[inline]
+            fn forward_dynamics_derivatives(
+                &self,
+                q: &$crate::JointVector<{ $m::DOF }>,
+                qd: &$crate::JointVector<{ $m::DOF }>,
+                tau: &$crate::JointVector<{ $m::DOF }>,
+            ) -> $crate::linearize::ForwardDynamicsDerivatives<{ $m::DOF }> {
+                let (q, qd, tau) = (&q.data.0[0], &qd.data.0[0], &tau.data.0[0]);
+                let (dq, dqd, dtau) = $m::forward_dynamics_derivatives(q, qd, tau);
+                let m = |a: &[[f64; $m::DOF]; $m::DOF]| {
+                    $crate::JointMatrix::<{ $m::DOF }>::from_fn(|i, j| a[i][j])
+                };
+                $crate::linearize::ForwardDynamicsDerivatives {
+                    qdd: $m::forward_dynamics(q, qd, tau).into(),
+                    dqdd_dq: m(&dq),
+                    dqdd_dqd: m(&dqd),
+                    dqdd_dtau: m(&dtau),
+                }
+            }
+        }
+    };
+}
+
 /// A compile error unless `name` is a generated function.
 #[doc(hidden)]
 #[macro_export]

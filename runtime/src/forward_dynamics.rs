@@ -107,7 +107,15 @@ pub fn forward_dynamics<const N: usize>(
 ) -> JointVector<N> {
     let m = crba(model, q);
     let rhs = tau - nonlinear_effects(model, gravity, q, qd);
-    solve_definite(&m, &rhs).unwrap_or_else(|_| solve_semidefinite(&m, &rhs, pivot_tolerance(&m)))
+    solve_locking(&m, &rhs)
+}
+
+/// `M⁻¹ b`, with the joints of vanishing pivots locked as in [`forward_dynamics`].
+pub(crate) fn solve_locking<const N: usize>(
+    m: &JointMatrix<N>,
+    b: &JointVector<N>,
+) -> JointVector<N> {
+    solve_definite(m, b).unwrap_or_else(|_| solve_semidefinite(m, b, pivot_tolerance(m)))
 }
 
 /// `M⁻¹ b` by nalgebra's (stack-allocated) Cholesky, or the first vanishing pivot.

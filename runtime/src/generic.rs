@@ -3,8 +3,9 @@
 use nalgebra::Vector3;
 
 use crate::forward_dynamics::ForwardDynamicsError;
+use crate::linearize::{DynamicsDerivatives, ForwardDynamicsDerivatives};
 use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
-use crate::{coriolis, crba, energy, forward_dynamics, kinematics, rnea};
+use crate::{coriolis, crba, energy, forward_dynamics, kinematics, rnea, rnea_derivatives};
 use symdyn_model::{LinkFrame, Model, RigidTransform};
 use symdyn_model::{ModelError, ModelErrorKind};
 
@@ -161,5 +162,36 @@ impl<const N: usize> Dynamics<N> for GenericRobot<N> {
     /// [`energy::potential_energy`] with the robot's gravity.
     fn potential_energy(&self, q: &JointVector<N>) -> f64 {
         energy::potential_energy(&self.model, &self.gravity, q)
+    }
+}
+
+/// `∂q̈/∂x = −M⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)`, with `∂τ/∂x` from
+/// [`rnea_derivatives::rnea_derivatives`] and a Cholesky factorisation of `M`.
+/// Where `M` is singular (a joint that moves no mass), the joints that
+/// [`forward_dynamics`](Dynamics::forward_dynamics) locks are locked here too:
+/// their rows of `M⁻¹` are zero.
+impl<const N: usize> DynamicsDerivatives<N> for GenericRobot<N> {
+    fn forward_dynamics_derivatives(
+        &self,
+        q: &JointVector<N>,
+        qd: &JointVector<N>,
+        tau: &JointVector<N>,
+    ) -> ForwardDynamicsDerivatives<N> {
+        let qdd = self.forward_dynamics(q, qd, tau);
+        let d = rnea_derivatives::rnea_derivatives(&self.model, &self.gravity, q, qd, &qdd);
+        // Column by column, with the locking of forward_dynamics.
+        let mut inverse = JointMatrix::<N>::zeros();
+        for j in 0..N {
+            let mut e = JointVector::<N>::zeros();
+            e[j] = 1.0;
+            let x = forward_dynamics::solve_locking(&d.mass_matrix, &e);
+            inverse.set_column(j, &x);
+        }
+        ForwardDynamicsDerivatives {
+            qdd,
+            dqdd_dq: -inverse * d.dtau_dq,
+            dqdd_dqd: -inverse * d.dtau_dqd,
+            dqdd_dtau: inverse,
+        }
     }
 }

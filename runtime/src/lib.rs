@@ -56,6 +56,7 @@ pub mod identify;
 pub mod ik;
 #[cfg(feature = "std")]
 pub mod kinematics;
+pub mod linearize;
 #[cfg(not(feature = "std"))]
 mod math;
 #[cfg(feature = "std")]

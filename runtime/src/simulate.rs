@@ -266,6 +266,11 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         &self.config
     }
 
+    /// The plant.
+    pub fn plant(&self) -> &'p P {
+        self.plant
+    }
+
     /// The command after the torque limits.
     #[inline]
     pub fn limit_torque(&self, tau: &JointVector<N>) -> JointVector<N> {
