@@ -55,6 +55,8 @@ pub mod generic;
 pub mod identify;
 pub mod ik;
 #[cfg(feature = "std")]
+pub mod ilqr;
+#[cfg(feature = "std")]
 pub mod kinematics;
 pub mod linearize;
 #[cfg(not(feature = "std"))]
