@@ -124,7 +124,7 @@ impl<const N: usize> IlqrProblem<N> {
 pub struct IlqrReport {
     /// The cost of the initial rollout, then after each accepted iteration.
     pub costs: Vec<f64>,
-    /// True when an iteration improved the cost by less than 1e-9 relative,
+    /// True when an iteration improved the cost by less than 1e-6 relative,
     /// or no step could improve it at the largest regularisation.
     pub converged: bool,
 }
@@ -158,7 +158,7 @@ where
     /// # Panics
     /// If `NX != 2 N`, or the horizon is zero.
     pub fn new(sim: &'s Simulator<'p, P, N>, problem: IlqrProblem<N>) -> Self {
-        const { assert!(NX == 2 * N, "NX must be 2 N") };
+        assert_eq!(NX, 2 * N, "Ilqr::<P, N, NX> needs NX = 2 N");
         assert!(
             problem.horizon > 0,
             "the horizon must have at least one step"
@@ -244,7 +244,7 @@ where
                     cost = c;
                     costs.push(cost);
                     self.mu = (self.mu * 0.5).max(1e-9);
-                    if improvement < 1e-9 {
+                    if improvement < 1e-6 {
                         converged = true;
                         break;
                     }

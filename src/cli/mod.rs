@@ -9,6 +9,7 @@ mod controller;
 mod generate;
 mod identify;
 mod ik;
+mod ilqr;
 mod info;
 mod plot;
 mod progress;
@@ -37,6 +38,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Identify the base inertial parameters: a simulated experiment, or --data CSV.
     Identify(identify::IdentifyArgs),
+    /// Optimise a torque-limited point-to-point move by iLQR on the exact step derivatives.
+    Ilqr(ilqr::IlqrArgs),
 }
 
 /// `--coriolis`: how the Coriolis matrix is formed.
@@ -112,5 +115,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Circle(a) => circle::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Identify(a) => identify::run(a),
+        Command::Ilqr(a) => ilqr::run(a),
     }
 }

@@ -249,18 +249,21 @@ impl LinePlot {
                     let legend = move |(x, y): (i32, i32)| {
                         PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                     };
+                    // A series without a label has no legend entry.
                     if let Some((dash, gap)) = s.dash {
-                        $chart
+                        let drawn = $chart
                             .draw_series(DashedLineSeries::new(pts, dash, gap, style))
-                            .map_err(err)?
-                            .label(s.label.as_str())
-                            .legend(legend);
+                            .map_err(err)?;
+                        if !s.label.is_empty() {
+                            drawn.label(s.label.as_str()).legend(legend);
+                        }
                     } else {
-                        $chart
+                        let drawn = $chart
                             .draw_series(LineSeries::new(pts, style))
-                            .map_err(err)?
-                            .label(s.label.as_str())
-                            .legend(legend);
+                            .map_err(err)?;
+                        if !s.label.is_empty() {
+                            drawn.label(s.label.as_str()).legend(legend);
+                        }
                     }
                 }
                 if self.series.iter().any(|s| !s.label.is_empty()) {
