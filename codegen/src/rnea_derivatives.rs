@@ -35,7 +35,7 @@ pub fn rnea_derivatives(
     gravity: &Vector3<f64>,
 ) -> (Vec<Id>, Vec<Id>) {
     let deepest = trunks(sm).iter().map(Vec::len).max().unwrap_or(1);
-    let mut best: Option<(usize, (Vec<Id>, Vec<Id>))> = None;
+    let mut best: Option<(usize, Derivatives)> = None;
     for depth in 0..deepest.min(MAX_FRAME_DEPTH) {
         let out = in_trunk_frames(sm, qd, qdd, gravity, depth);
         let mut all = out.0.clone();
@@ -47,6 +47,9 @@ pub fn rnea_derivatives(
     }
     best.expect("at least depth 0").1
 }
+
+/// `(∂τ/∂q, ∂τ/∂q̇)`, row-major.
+type Derivatives = (Vec<Id>, Vec<Id>);
 
 /// Trunk depths tried by [`rnea_derivatives`], bounded because each try
 /// builds the whole derivative graph. On the UR5e and the Panda depth 0 or 1
