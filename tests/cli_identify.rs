@@ -2,7 +2,6 @@
 //! here from a simulated robot, and malformed recordings.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use nalgebra::{Matrix3, Vector3};
 use symdyn::runtime::Model;
@@ -13,16 +12,7 @@ use symdyn::runtime::identify::{
 
 mod common;
 
-fn symdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_symdyn"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use common::{symdyn, text};
 
 /// The numbers at the end of the report line that starts with `label`.
 fn row(report: &str, label: &str) -> Vec<f64> {

@@ -2,18 +2,9 @@
 //! goal with the cost falling every iteration and the CSVs consistent with
 //! the report; bad arguments exit 1 with a message naming the option.
 
-use std::process::{Command, Output};
+mod common;
 
-fn symdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_symdyn"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use common::{symdyn, text};
 
 #[test]
 fn default_run_reaches_the_goal_within_the_limits() {
