@@ -10,6 +10,7 @@
 //! cargo bench -p symdyn-benches --bench ik -- --k 0.5:1000            # other k configurations (κ:num_max_try,…)
 //! cargo bench -p symdyn-benches --bench ik -- trace-k panda 17 [κ]  # k's iteration, replayed, on problem 17
 //! cargo bench -p symdyn-benches --bench ik -- probe-lm ur5e 5630      # symdyn LM variants on one problem
+//! cargo bench -p symdyn-benches --bench ik -- sweep panda 0,0.5 [N] # the default LM with other null-space gains
 //! cargo bench -p symdyn-benches --bench ik -- pinv                  # cost of one J⁺e (MP and DLS)
 //! cargo bench -p symdyn-benches --bench ik -- criterion             # criterion means over 256 problems
 //! ```
@@ -226,6 +227,68 @@ fn instant_overhead_ns() -> f64 {
         .collect();
     t.sort_by(f64::total_cmp);
     median(&t)
+}
+
+/// The default LM with other null-space gains (`LevenbergMarquardt::null_space_gain`),
+/// on the protocol's problems: interleaved, timed per solve, verified with the
+/// generic FK (the generated robot solves), `q` inside the limits.
+fn sweep<const N: usize, G: Kinematics<N>>(
+    robot: &str,
+    salt: u64,
+    generated: &G,
+    gains: &[f64],
+    targets: usize,
+) {
+    let model = Model::from_urdf_file(protocol::urdf_path(robot)).unwrap();
+    let (lower, upper) = (model.q_min(), model.q_max());
+    let generic = GenericRobot::<N>::new(model, None).unwrap();
+    let problems = protocol::problems(generated, targets, salt);
+    let solvers: Vec<LevenbergMarquardt> = gains
+        .iter()
+        .map(|&g| LevenbergMarquardt {
+            null_space_gain: g,
+            ..LevenbergMarquardt::default()
+        })
+        .collect();
+    for s in &solvers {
+        for p in problems.iter().take(WARM_UP) {
+            black_box(s.solve(generated, &p.target, &p.seed).unwrap());
+        }
+    }
+    let mut rec: Vec<Vec<(f64, bool, usize, usize)>> = vec![Vec::new(); solvers.len()];
+    for p in &problems {
+        for (s, r) in solvers.iter().zip(rec.iter_mut()) {
+            let t0 = Instant::now();
+            let sol = s.solve(generated, black_box(&p.target), &p.seed).unwrap();
+            let ns = t0.elapsed().as_nanos() as f64;
+            let ok = sol.converged && {
+                let fk = generic.fk(&sol.q).to_homogeneous();
+                verify(&fk, &p.target_h, sol.q.as_slice(), &lower, &upper).ok
+            };
+            r.push((ns * 1e-3, ok, sol.iterations, sol.restarts));
+        }
+    }
+    println!("\n## {robot}: default LM with null_space_gain β, {targets} problems (salt {salt})\n");
+    println!("| β | success | first attempt | mean iterations | mean restarts | median µs | p90 µs | p99 µs | mean µs |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let n = problems.len() as f64;
+    for (g, r) in gains.iter().zip(&rec) {
+        let ok = r.iter().filter(|x| x.1).count();
+        let first = r.iter().filter(|x| x.1 && x.3 == 0).count();
+        let mut t: Vec<f64> = r.iter().map(|x| x.0).collect();
+        t.sort_by(f64::total_cmp);
+        println!(
+            "| {g} | {:.2} % ({ok}) | {:.2} % | {:.1} | {:.3} | {:.2} | {:.2} | {:.1} | {:.2} |",
+            100.0 * ok as f64 / n,
+            100.0 * first as f64 / n,
+            r.iter().map(|x| x.2).sum::<usize>() as f64 / n,
+            r.iter().map(|x| x.3).sum::<usize>() as f64 / n,
+            median(&t),
+            quantile(&t, 0.9),
+            quantile(&t, 0.99),
+            t.iter().sum::<f64>() / n,
+        );
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -889,6 +952,16 @@ fn main() {
             match robot {
                 "ur5e" => probe_lm(robot, 1, &Ur5e, index),
                 "panda" => probe_lm(robot, 2, &Panda, index),
+                _ => panic!("unknown robot {robot}"),
+            }
+            return;
+        }
+        ["sweep", robot, gains, ref rest @ ..] => {
+            let gains: Vec<f64> = gains.split(',').map(|g| g.parse().expect("GAIN")).collect();
+            let n = rest.first().map(|t| t.parse().expect("TARGETS")).unwrap_or(10_000);
+            match robot {
+                "ur5e" => sweep(robot, 1, &Ur5e, &gains, n),
+                "panda" => sweep(robot, 2, &Panda, &gains, n),
                 _ => panic!("unknown robot {robot}"),
             }
             return;

@@ -3,12 +3,11 @@
 
 use nalgebra::Vector6;
 
-use super::orientation::so3_error;
 use super::pseudo_inverse::damped_solve;
 use super::rng::SplitMix64;
 use super::{
-    IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, limited_step,
-    prepare, rotational_joints,
+    IkError, IkSolution, IkSolver, JointLimits, Task, Tolerances, check_tolerances, limited_step,
+    path_joints, prepare, rotational_joints,
 };
 use crate::robot::{Jacobian, JointVector, Kinematics};
 use symdyn_model::RigidTransform;
@@ -78,17 +77,32 @@ pub struct LevenbergMarquardt {
     pub seed: u64,
     /// Joint-limit handling inside the iteration.
     pub joint_limits: JointLimits,
+    /// What of the target to meet (default: the full pose).
+    pub task: Task,
+    /// Redundant arms only (more joints on the tip path than the task has
+    /// constraints): each step adds `β ‖e‖ (I − J⁺J) d`, the null-space
+    /// projection of `d_i = (mid_i − q_i)` (the pull to the middle of each
+    /// bounded joint's range; 0 for unbounded ones), with `β` this value.
+    /// It keeps iterates away from the limits, where attempts stall; it fades
+    /// with the error `‖e‖`, so the last steps stay Gauss-Newton. 0 turns it
+    /// off.
+    pub null_space_gain: f64,
 }
 
 impl Default for LevenbergMarquardt {
     /// 1e-6 m / 1e-6 rad, 50 trial steps per attempt, 100 restarts,
-    /// `w = 0.1`, `λ̄ = 1e-10`, seed 0, clamped limits.
+    /// `w = 0.1`, `λ̄ = 1e-10`, seed 0, clamped limits, the full pose,
+    /// null-space gain `β = 0.3`.
     ///
     /// `w` and `λ̄` were tuned on random reachable targets of a UR5e- and a
     /// Panda-like arm (see `tests/ik.rs`); a floor `λ̄` much above `1e-10`
     /// stalls the last Gauss-Newton steps at targets near a singularity
     /// (`σ_min² ≈ 1e-8`), and `w = 1` takes about 25 % (UR5e) and 60 %
-    /// (Panda) more iterations from random seeds.
+    /// (Panda) more iterations from random seeds. `β = 0.3` was chosen on the
+    /// Panda's 10 000 benchmark problems (`cargo bench -p symdyn-benches
+    /// --bench ik -- sweep panda 0,0.2,0.3,0.4,0.5,0.7`): it raised the
+    /// first-attempt success from 60 % to 68 % and cut the mean restarts from
+    /// 0.90 to 0.56; 0.7 and more pull too hard and fail more often.
     fn default() -> Self {
         Self {
             tolerances: Tolerances::default(),
@@ -98,6 +112,8 @@ impl Default for LevenbergMarquardt {
             min_damping: 1e-10,
             seed: 0,
             joint_limits: JointLimits::Clamp,
+            task: Task::Pose,
+            null_space_gain: 0.3,
         }
     }
 }
@@ -105,15 +121,17 @@ impl Default for LevenbergMarquardt {
 impl LevenbergMarquardt {
     fn validate(&self) -> Result<(), IkError> {
         check_tolerances(&self.tolerances)?;
+        self.task.validate()?;
         for (name, value) in [
             ("error_damping", self.error_damping),
             ("min_damping", self.min_damping),
+            ("null_space_gain", self.null_space_gain),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(IkError::InvalidParameter {
                     name,
                     value,
-                    reason: "a damping weight must be finite and non-negative",
+                    reason: "a damping weight or gain must be finite and non-negative",
                 });
             }
         }
@@ -133,12 +151,14 @@ impl LevenbergMarquardt {
 const STALL_STEPS: usize = 3;
 const STALL_DECREASE: f64 = 0.99;
 
-/// Pose, Jacobian and error at one configuration.
+/// Task Jacobian and error at one configuration.
 struct Eval<const N: usize> {
     q: JointVector<N>,
     j: Jacobian<N>,
     e: Vector6<f64>,
     cost: f64,
+    /// The constrained position and orientation errors (m, rad).
+    errors: (f64, f64),
 }
 
 impl IkSolver for LevenbergMarquardt {
@@ -153,60 +173,98 @@ impl IkSolver for LevenbergMarquardt {
         let target = input.target;
         let (lower, upper) = (input.lower, input.upper);
         let tol = self.tolerances;
+        let task = self.task;
         let mut iterations = 0usize;
 
-        let evaluate = |q: JointVector<N>, iterations: usize| -> Result<Eval<N>, IkError> {
+        let evaluate = |q: JointVector<N>, iterations: usize| -> Result<(Eval<N>, Jacobian<N>), IkError> {
             let (pose, j) = robot.fk_jacobian(&q);
-            let e = so3_error(&pose, &target);
-            let cost = 0.5 * e.norm_squared();
+            let t = task.error(&pose, &target, &j);
+            let cost = 0.5 * t.e.norm_squared();
             if !(cost.is_finite() && j.iter().all(|x| x.is_finite())) {
                 return Err(IkError::NonFiniteKinematics {
                     iteration: iterations,
                 });
             }
-            Ok(Eval { q, j, e, cost })
+            let eval = Eval {
+                q,
+                j: t.j,
+                e: t.e,
+                cost,
+                errors: (t.position, t.orientation),
+            };
+            Ok((eval, j))
         };
-        let errors = |e: &Vector6<f64>| (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
-        let done = |e: &Vector6<f64>| {
-            let (p, r) = errors(e);
-            p <= tol.position && r <= tol.orientation
-        };
+        let done = |ev: &Eval<N>| ev.errors.0 <= tol.position && ev.errors.1 <= tol.orientation;
 
         let mut rng = SplitMix64::new(self.seed);
         let mut best: Option<Eval<N>> = None;
         let mut restarts = 0;
         let mut start = input.seed;
-        let mut rotational: Option<[bool; N]> = None;
+        // Fixed by the robot's structure, read off the first Jacobian.
+        let mut structure: Option<([bool; N], [bool; N])> = None;
+        // The pull to mid-range (zero for unbounded joints and joints off the
+        // tip path), for the null-space term.
+        let mid = JointVector::<N>::from_fn(|i, _| {
+            if lower[i].is_finite() && upper[i].is_finite() {
+                0.5 * (lower[i] + upper[i])
+            } else {
+                f64::NAN
+            }
+        });
         loop {
-            let mut cur = evaluate(start, iterations)?;
-            let rotational = rotational.get_or_insert_with(|| rotational_joints(&cur.j));
+            let (mut cur, j0) = evaluate(start, iterations)?;
+            let (rotational, on_path) =
+                *structure.get_or_insert_with(|| (rotational_joints(&j0), path_joints(&j0)));
+            let redundant = self.null_space_gain > 0.0
+                && on_path.iter().filter(|&&p| p).count() > task.constraints();
             let mut mu = 1.0f64;
             let mut since_progress = 0usize;
             let mut reference = cur.cost;
-            let mut converged = done(&cur.e);
+            let mut converged = done(&cur);
             for _ in 0..self.max_iterations {
                 if converged {
                     break;
                 }
                 let lambda = mu * (self.error_damping * cur.cost + self.min_damping);
                 iterations += 1;
+                let pull = if redundant {
+                    let g = self.null_space_gain * cur.e.norm();
+                    Some(JointVector::<N>::from_fn(|i, _| {
+                        if on_path[i] && mid[i].is_finite() {
+                            g * (mid[i] - cur.q[i])
+                        } else {
+                            0.0
+                        }
+                    }))
+                } else {
+                    None
+                };
                 let stepped = match self.joint_limits {
-                    JointLimits::Clamp => {
-                        limited_step(&cur.j, &cur.e, lambda, &cur.q, &lower, &upper, rotational)
-                    }
-                    JointLimits::Ignore => {
-                        damped_solve(&cur.j, &cur.e, lambda).map(|dq| cur.q + dq)
-                    }
+                    JointLimits::Clamp => limited_step(
+                        &cur.j,
+                        &cur.e,
+                        lambda,
+                        &cur.q,
+                        &lower,
+                        &upper,
+                        &rotational,
+                        pull.as_ref(),
+                    ),
+                    JointLimits::Ignore => match &pull {
+                        None => damped_solve(&cur.j, &cur.e, lambda).map(|dq| cur.q + dq),
+                        Some(z) => damped_solve(&cur.j, &(cur.e - cur.j * z), lambda)
+                            .map(|dq| cur.q + dq + z),
+                    },
                 };
                 let Some(q) = stepped else {
                     mu = (mu * 10.0).min(1e12);
                     continue;
                 };
-                let trial = evaluate(q, iterations)?;
+                let (trial, _) = evaluate(q, iterations)?;
                 if trial.cost < cur.cost {
                     cur = trial;
                     mu = (mu * 0.1).max(1.0);
-                    converged = done(&cur.e);
+                    converged = done(&cur);
                 } else {
                     mu = (mu * 10.0).min(1e12);
                 }
@@ -225,7 +283,7 @@ impl IkSolver for LevenbergMarquardt {
             }
             if converged || restarts >= self.max_restarts {
                 let b = best.expect("at least one attempt ran");
-                let (position_error, orientation_error) = errors(&b.e);
+                let (position_error, orientation_error) = b.errors;
                 return Ok(IkSolution {
                     q: b.q,
                     converged,
@@ -235,10 +293,17 @@ impl IkSolver for LevenbergMarquardt {
                     restarts,
                     singular_iterations: 0,
                     seed_clamped: input.seed_clamped,
+                    path_joints: on_path.iter().filter(|&&p| p).count(),
                 });
             }
             restarts += 1;
+            let on_path = structure.map(|s| s.1).unwrap_or([true; N]);
+            // Joints off the tip path do not move the tip: they keep the
+            // seed's values rather than being drawn at random.
             start = JointVector::from_fn(|i, _| {
+                if !on_path[i] {
+                    return input.seed[i];
+                }
                 let (lo, hi) = (lower[i], upper[i]);
                 match (lo.is_finite(), hi.is_finite()) {
                     (true, true) => rng.uniform(lo, hi),

@@ -46,6 +46,7 @@ mod newton;
 mod orientation;
 mod pseudo_inverse;
 mod rng;
+mod task;
 
 pub use closed_form::{PLANAR_2R_REACH_TOL, Planar2rSolutions, planar_2r};
 pub use levenberg_marquardt::LevenbergMarquardt;
@@ -53,6 +54,7 @@ pub use newton::NewtonRaphson;
 pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error};
 pub use pseudo_inverse::PseudoInverse;
 pub use rng::SplitMix64;
+pub use task::Task;
 
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
@@ -146,6 +148,10 @@ pub struct IkSolution<const N: usize> {
     /// The seed lay outside the joint limits and was moved into them (2π shift
     /// or clamp, see the [module docs](self)).
     pub seed_clamped: bool,
+    /// Joints on the base → tip path (those that move the tip). The others
+    /// are left out of the step and keep their seed values. Fewer than 6
+    /// cannot meet a general 6-D pose: see [`Task`].
+    pub path_joints: usize,
 }
 
 impl<const N: usize> IkSolution<N> {
@@ -418,6 +424,14 @@ pub(crate) fn check_tolerances(t: &Tolerances) -> Result<(), IkError> {
     Ok(())
 }
 
+/// Which joints are on the base → tip path, read off the geometric Jacobian:
+/// such a joint's column is a unit axis (angular part, revolute) or a unit
+/// translation (prismatic) in every configuration; a joint off the path has
+/// a zero column in every configuration.
+pub(crate) fn path_joints<const N: usize>(j: &crate::robot::Jacobian<N>) -> [bool; N] {
+    core::array::from_fn(|i| j.column(i).norm_squared() > 0.25)
+}
+
 /// Which joints are rotational, read off the geometric Jacobian: a revolute
 /// joint's angular column is its unit axis, a prismatic joint's is zero.
 pub(crate) fn rotational_joints<const N: usize>(j: &crate::robot::Jacobian<N>) -> [bool; N] {
@@ -457,8 +471,12 @@ pub(crate) fn enforce_limits<const N: usize>(
 /// by an active set: a joint the step would push past a limit (after trying a
 /// 2π shift) is fixed at that limit, its motion is taken out of the error,
 /// its column out of `J`, and the step is recomputed for the others.
+/// With `pull = Some(z)` the step is `J⁺(e − J z) + z`, i.e. `J⁺e` plus the
+/// null-space projection `(I − J⁺J) z` (for the free joints; a fixed joint's
+/// share of `z` is dropped).
 /// Returns the new configuration, or `None` if the 6×6 system is not positive
 /// definite.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn limited_step<const N: usize>(
     j: &crate::robot::Jacobian<N>,
     e: &nalgebra::Vector6<f64>,
@@ -467,13 +485,20 @@ pub(crate) fn limited_step<const N: usize>(
     lower: &JointVector<N>,
     upper: &JointVector<N>,
     rotational: &[bool; N],
+    pull: Option<&JointVector<N>>,
 ) -> Option<JointVector<N>> {
     let mut jm = *j;
     let mut r = *e;
     let mut fixed = [false; N];
     let mut out = *q;
     for _ in 0..=N {
-        let dq = pseudo_inverse::damped_solve(&jm, &r, lambda)?;
+        let dq = match pull {
+            None => pseudo_inverse::damped_solve(&jm, &r, lambda)?,
+            Some(z) => {
+                let z = JointVector::<N>::from_fn(|i, _| if fixed[i] { 0.0 } else { z[i] });
+                pseudo_inverse::damped_solve(&jm, &(r - jm * z), lambda)? + z
+            }
+        };
         let trial = enforce_limits(&(q + dq), lower, upper, rotational);
         let mut changed = false;
         for i in 0..N {

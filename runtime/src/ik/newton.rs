@@ -6,7 +6,7 @@ use super::orientation::{OrientationError, analytic_jacobian, so3_error, zyz_err
 use super::pseudo_inverse::PseudoInverse;
 use super::{
     IkError, IkSolution, IkSolver, JointLimits, Tolerances, check_tolerances, enforce_limits,
-    prepare, rotational_joints,
+    path_joints, prepare, rotational_joints,
 };
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
@@ -158,6 +158,7 @@ impl IkSolver for NewtonRaphson {
             restarts: 0,
             singular_iterations: 0,
             seed_clamped: input.seed_clamped,
+            path_joints: 0,
         };
         let mut best_cost = f64::INFINITY;
         let mut singular = 0;
@@ -168,7 +169,10 @@ impl IkSolver for NewtonRaphson {
             if !(e.iter().all(|x| x.is_finite()) && j.iter().all(|x| x.is_finite())) {
                 return Err(IkError::NonFiniteKinematics { iteration: it });
             }
-            let rotational = rotational.get_or_insert_with(|| rotational_joints(&j));
+            let rotational = rotational.get_or_insert_with(|| {
+                best.path_joints = path_joints(&j).iter().filter(|&&p| p).count();
+                rotational_joints(&j)
+            });
             let pos = e.fixed_rows::<3>(0).norm();
             let rot = e.fixed_rows::<3>(3).norm();
             let converged = pos <= self.tolerances.position && rot <= self.tolerances.orientation;
