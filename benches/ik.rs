@@ -11,6 +11,7 @@
 //! cargo bench -p symdyn-benches --bench ik -- trace-k panda 17 [κ]  # k's iteration, replayed, on problem 17
 //! cargo bench -p symdyn-benches --bench ik -- probe-lm ur5e 5630      # symdyn LM variants on one problem
 //! cargo bench -p symdyn-benches --bench ik -- sweep panda 0,0.5 [N] # the default LM with other null-space gains
+//! cargo bench -p symdyn-benches --bench ik -- tasks [N]             # hobby5: position + tool-axis targets
 //! cargo bench -p symdyn-benches --bench ik -- pinv                  # cost of one J⁺e (MP and DLS)
 //! cargo bench -p symdyn-benches --bench ik -- criterion             # criterion means over 256 problems
 //! ```
@@ -37,8 +38,8 @@ use std::time::{Duration, Instant};
 
 use k::InverseKinematicsSolver;
 use nalgebra::DMatrix;
-use symdyn::generated::{Panda, Ur5e};
-use symdyn::runtime::ik::{IkSolver, LevenbergMarquardt, NewtonRaphson};
+use symdyn::generated::{Hobby5, Panda, Ur5e};
+use symdyn::runtime::ik::{IkSolver, LevenbergMarquardt, NewtonRaphson, Task};
 use symdyn::runtime::{GenericRobot, JointVector, Kinematics, Model};
 
 #[path = "support/ik.rs"]
@@ -227,6 +228,61 @@ fn instant_overhead_ns() -> f64 {
         .collect();
     t.sort_by(f64::total_cmp);
     median(&t)
+}
+
+/// The 5-joint `hobby5` arm (tip `tool`; its gripper jaw is off the tip
+/// path): position + tool z axis targets, FK of configurations uniform within
+/// the limits, seeds drawn the same way; the default LM with
+/// `Task::PositionAxis(z)`, timed per solve on the generated robot, verified
+/// with the generic FK (position within 1e-6 m, tool axis within 1e-6 rad,
+/// `q` inside the limits, the jaw left at its seed value).
+fn tasks(targets: usize) {
+    let model = Model::from_urdf_file(protocol::urdf_path("hobby5")).unwrap();
+    let (lower, upper) = (model.q_min(), model.q_max());
+    let generic = GenericRobot::<6>::new(model, Some("tool")).unwrap();
+    let problems = protocol::problems(&Hobby5, targets, 5);
+    let lm = LevenbergMarquardt {
+        task: Task::PositionAxis(nalgebra::Vector3::z()),
+        ..LevenbergMarquardt::default()
+    };
+    for p in problems.iter().take(WARM_UP) {
+        black_box(lm.solve(&Hobby5, &p.target, &p.seed).unwrap());
+    }
+    let mut t = Vec::with_capacity(problems.len());
+    let (mut ok, mut first, mut iters, mut claimed) = (0usize, 0usize, 0usize, 0usize);
+    for p in &problems {
+        let t0 = Instant::now();
+        let sol = lm.solve(&Hobby5, black_box(&p.target), &p.seed).unwrap();
+        t.push(t0.elapsed().as_nanos() as f64 * 1e-3);
+        iters += sol.iterations;
+        if !sol.converged {
+            continue;
+        }
+        claimed += 1;
+        let pose = generic.fk(&sol.q);
+        let dp = (pose.translation - p.target.translation).norm();
+        let (a, ad) = (pose.rotation.column(2), p.target.rotation.column(2));
+        let angle = a.cross(&ad).norm().atan2(a.dot(&ad));
+        let inside = (0..6).all(|i| lower[i] <= sol.q[i] && sol.q[i] <= upper[i]);
+        if dp <= TOL_POSITION && angle <= TOL_ORIENTATION && inside && sol.q[5] == p.seed[5] {
+            ok += 1;
+            first += usize::from(sol.restarts == 0);
+        }
+    }
+    t.sort_by(f64::total_cmp);
+    let n = problems.len() as f64;
+    println!("\n## hobby5 (5 joints on the tip path + gripper jaw), position + tool z axis, {targets} problems\n");
+    println!("| solver | success (verified) | claimed | first attempt | mean iterations | median µs | p99 µs | mean µs |");
+    println!("|---|---|---|---|---|---|---|---|");
+    println!(
+        "| symdyn LM, Task::PositionAxis(z) | {:.2} % ({ok}) | {claimed} | {:.2} % | {:.1} | {:.2} | {:.1} | {:.2} |",
+        100.0 * ok as f64 / n,
+        100.0 * first as f64 / n,
+        iters as f64 / n,
+        median(&t),
+        quantile(&t, 0.99),
+        t.iter().sum::<f64>() / n
+    );
 }
 
 /// The default LM with other null-space gains (`LevenbergMarquardt::null_space_gain`),
@@ -964,6 +1020,10 @@ fn main() {
                 "panda" => sweep(robot, 2, &Panda, &gains, n),
                 _ => panic!("unknown robot {robot}"),
             }
+            return;
+        }
+        ["tasks", ref rest @ ..] => {
+            tasks(rest.first().map(|t| t.parse().expect("TARGETS")).unwrap_or(2000));
             return;
         }
         ["pinv"] => {

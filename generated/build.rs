@@ -7,6 +7,7 @@ const ROBOTS: &[(&str, &[&str])] = &[
     ("ur5e", &[]),
     ("panda", &[]),
     ("awkward", &["tip_left", "tip_right"]),
+    ("hobby5", &["tool"]),
 ];
 
 fn main() {

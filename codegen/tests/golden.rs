@@ -19,6 +19,7 @@ const ROBOTS: &[(&str, &[&str])] = &[
     ("ur5e", &[]),
     ("panda", &[]),
     ("awkward", &["tip_left", "tip_right"]),
+    ("hobby5", &["tool"]),
 ];
 
 /// Every option of `symdyn generate`, one at a time, plus the library-only `fast_trig`.

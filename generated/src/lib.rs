@@ -2,7 +2,7 @@
 //!
 //! Kinematics and dynamics of symdyn's bundled robots, generated from the
 //! URDFs in `robots/` by `build.rs` on every `cargo build` that changes them.
-//! Each module (`planar2r`, `ur5e`, `panda`, `awkward`) is standalone code
+//! Each module (`planar2r`, `ur5e`, `panda`, `awkward`, `hobby5`) is standalone code
 //! with the API of `symdyn-codegen`; each robot also has a unit struct
 //! implementing the runtime's [`Kinematics`](symdyn_runtime::Kinematics) and
 //! [`Dynamics`](symdyn_runtime::Dynamics) traits.
@@ -38,6 +38,8 @@ bundled! {
     panda => Panda, "panda.rs";
     /// symdyn's awkward test robot: a tree with two tips, prismatic and fixed joints.
     awkward => Awkward, "awkward.rs";
+    /// A 5-joint hobby-style desktop arm with a gripper jaw (plausible parameters, tip `tool`).
+    hobby5 => Hobby5, "hobby5.rs";
 }
 
 /// The UR5e module generated with every function split into `#[inline(never)]`
@@ -48,7 +50,7 @@ pub mod ur5e_split {
 }
 
 /// The bundled URDF documents, by module name: `(name, file name, text)`.
-pub const URDF_SOURCES: [(&str, &str, &str); 4] = [
+pub const URDF_SOURCES: [(&str, &str, &str); 5] = [
     (
         "planar2r",
         "planar2r.urdf",
@@ -61,6 +63,7 @@ pub const URDF_SOURCES: [(&str, &str, &str); 4] = [
         "awkward.urdf",
         include_str!("../robots/awkward.urdf"),
     ),
+    ("hobby5", "hobby5.urdf", include_str!("../robots/hobby5.urdf")),
 ];
 
 /// The URDF text of the bundled robot `name`, with its file name.

@@ -35,7 +35,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 use crate::control::{JointTarget, Reference};
 #[cfg(feature = "alloc")]
 use crate::ik::IkSolver;
-use crate::ik::{self, IkError, Tolerances};
+use crate::ik::{self, IkError, Task, Tolerances};
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
 #[cfg(feature = "alloc")]
@@ -124,6 +124,15 @@ pub trait CartesianPath {
     fn duration(&self) -> f64;
     /// Desired pose, velocity and acceleration at `t`.
     fn sample(&self, t: f64) -> CartesianSample;
+    /// The rate `ṡ` of the path's normalised progress `s ∈ [0, 1]` at `t`,
+    /// and its derivative `s̈`. A redundant arm's null-space motion in
+    /// [`solve_path`] is scaled by `ṡ`, so it moves only while the path
+    /// does and a path that starts and ends at rest keeps the arm at rest
+    /// there. Default: uniform progress, `(1 / duration, 0)`.
+    fn progress(&self, t: f64) -> (f64, f64) {
+        let _ = t;
+        (1.0 / self.duration(), 0.0)
+    }
 }
 
 /// The plane a [`Circle`] is drawn in, by its normal.
@@ -282,6 +291,12 @@ impl CartesianPath for Circle {
             acceleration: Vector6::new(a.x, a.y, a.z, 0.0, 0.0, 0.0),
         }
     }
+
+    /// The quintic timing: `ṡ = s'(t/T)/T`, `s̈ = s''(t/T)/T²`.
+    fn progress(&self, t: f64) -> (f64, f64) {
+        let (_, sd, sdd) = quintic(t / self.period);
+        (sd / self.period, sdd / (self.period * self.period))
+    }
 }
 
 /// The lecture's so(3) pose error `[p_des − p; R log(Rᵀ R_des)]` (base axes,
@@ -311,6 +326,13 @@ pub struct PathOptions {
     /// Largest joint change between consecutive samples before the path is
     /// declared discontinuous (rad; default 0.05 per sample, 50 rad/s at 1 kHz).
     pub max_joint_step: f64,
+    /// What of the path's pose the tip must follow (default the full pose).
+    pub task: Task,
+    /// Joint-limit avoidance of a redundant arm (more joints on the tip path
+    /// than the task has constraints): the gain `k` of the null-space
+    /// velocity `q̇₀ = −k ṡ ∇H(q)` (see [`path_rates`]); default 1.0.
+    /// 0 gives the minimum-norm path `q̇ = J⁺ẋ`.
+    pub null_space_gain: f64,
 }
 
 impl Default for PathOptions {
@@ -324,6 +346,8 @@ impl Default for PathOptions {
             max_iterations: 100,
             first_sample_restarts: 100,
             max_joint_step: 0.05,
+            task: Task::Pose,
+            null_space_gain: 1.0,
         }
     }
 }
@@ -332,11 +356,17 @@ impl Default for PathOptions {
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PathError {
-    /// The robot cannot hold a 6-D pose.
-    #[error("the robot has {dof} joints; a pose path needs at least 6")]
+    /// The tip has fewer joints on its path than the task has constraints.
+    #[error(
+        "the tip has {joints} joints on its path, fewer than the {constraints} constraints of the \
+         task, so the path is generally unreachable; hold less of the pose (position and one \
+         tool axis: 5 constraints; position only: 3)"
+    )]
     TooFewJoints {
-        /// The robot's DoF.
-        dof: usize,
+        /// Joints on the base → tip path.
+        joints: usize,
+        /// The task's constraints.
+        constraints: usize,
     },
     /// The IK solver refused its input.
     #[error("IK failed at t = {t:.4} s: {source}")]
@@ -422,6 +452,250 @@ pub fn min_norm_rates<const N: usize>(
     let w = jd.transpose() * y;
     let null = w - j.transpose() * ch.solve(&(j * w));
     Some((qd, row + null))
+}
+
+/// Joint-limit avoidance for a redundant arm in [`path_rates`]: the
+/// null-space velocity `q̇₀ = −k ṡ ∇H(q)` with the joint-limit cost
+///
+/// `H(q) = Σ_i d_i² / (1 − d_i²)`, `d_i = 2 (q_i − m_i) / (q_max,i − q_min,i)`
+///
+/// (`m_i` the middle of the range; `|d_i| = 1` at a limit), summed over the
+/// joints with a finite range that move the tip: the gradient projection of
+/// Liégeois (1977) with a cost that, unlike his quadratic one, grows without
+/// bound at a limit (the form of Zghal et al. 1990, `Σ 1/(1 − d²)`, less its
+/// constant): a quadratic cost lets the best compromise sit on one joint's
+/// limit, which on the Panda's lecture circle it does. Scaling by
+/// the progress rate `ṡ` makes the self-motion a function of the path
+/// position (`k` is the rate per lap): it stops when the path stops.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NullSpace<const N: usize> {
+    /// `k`, dimensionless (≈ how far, in units of `∇H`, the self-motion may
+    /// carry the joints over one lap).
+    pub gain: f64,
+    /// Lower joint limits.
+    pub lower: JointVector<N>,
+    /// Upper joint limits.
+    pub upper: JointVector<N>,
+    /// `(ṡ, s̈)` at the sample ([`CartesianPath::progress`]).
+    pub progress: (f64, f64),
+}
+
+impl<const N: usize> NullSpace<N> {
+    /// `d_i` and its range factor `2 / (q_max,i − q_min,i)` for the joints in
+    /// `joints` with a finite range; `d_i` is kept inside `(−1, 1)` (the IK
+    /// may return a joint exactly at its limit).
+    fn offsets(&self, q: &JointVector<N>, joints: &[bool; N]) -> [(f64, f64); N] {
+        core::array::from_fn(|i| {
+            let range = self.upper[i] - self.lower[i];
+            if joints[i] && range.is_finite() && range > 0.0 {
+                let d = 2.0 * (q[i] - 0.5 * (self.lower[i] + self.upper[i])) / range;
+                (d.clamp(-LIMIT_D, LIMIT_D), 2.0 / range)
+            } else {
+                (0.0, 0.0)
+            }
+        })
+    }
+
+    /// `∇H` and the diagonal of `∇²H` at `q`, over the joints in `joints`.
+    pub fn cost_gradient(
+        &self,
+        q: &JointVector<N>,
+        joints: &[bool; N],
+    ) -> (JointVector<N>, JointVector<N>) {
+        let o = self.offsets(q, joints);
+        let mut g = JointVector::<N>::zeros();
+        let mut h = JointVector::<N>::zeros();
+        for i in 0..N {
+            let (d, c) = o[i];
+            let s = 1.0 - d * d;
+            g[i] = 2.0 * d / (s * s) * c;
+            h[i] = (2.0 / (s * s) + 8.0 * d * d / (s * s * s)) * c * c;
+        }
+        (g, h)
+    }
+
+    /// `H(q)` over the joints in `joints`.
+    pub fn cost(&self, q: &JointVector<N>, joints: &[bool; N]) -> f64 {
+        self.offsets(q, joints)
+            .iter()
+            .map(|&(d, _)| d * d / (1.0 - d * d))
+            .sum()
+    }
+}
+
+/// `|d_i|` is clamped to this in the joint-limit cost: finite at a limit.
+const LIMIT_D: f64 = 1.0 - 1e-6;
+
+/// The task's velocity rows: `J_t q̇ = v` (unconstrained rows zero, marked
+/// in `free`), for [`path_rates`].
+struct TaskRows<const N: usize> {
+    j: Jacobian<N>,
+    v: Vector6<f64>,
+    free: [bool; 6],
+    /// Pointing task: the tool axis `a = R u` and the target-fixed axes
+    /// `b_k = R_d c_k` across it (rows 3 and 4 are `b_k · a = 0`).
+    axis: Option<(Vector3<f64>, [Vector3<f64>; 2])>,
+}
+
+fn task_rows<const N: usize>(
+    task: &Task,
+    pose: &RigidTransform,
+    j: &Jacobian<N>,
+    x: &CartesianSample,
+) -> TaskRows<N> {
+    match task {
+        Task::Pose => TaskRows {
+            j: *j,
+            v: x.velocity,
+            free: [false; 6],
+            axis: None,
+        },
+        Task::Position | Task::Weighted(_) => {
+            let w = match task {
+                Task::Weighted(w) => *w,
+                _ => [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+            };
+            let mut jt = *j;
+            for (r, &wr) in w.iter().enumerate() {
+                jt.row_mut(r).scale_mut(wr);
+            }
+            TaskRows {
+                j: jt,
+                v: Vector6::from_fn(|r, _| w[r] * x.velocity[r]),
+                free: core::array::from_fn(|r| w[r] == 0.0),
+                axis: None,
+            }
+        }
+        Task::PositionAxis(u) => {
+            let u = u.normalize();
+            let a = pose.rotation * u;
+            let (c1, c2) = ik::basis_across(&u);
+            let b = [x.rotation * c1, x.rotation * c2];
+            let wd: Vector3<f64> = x.velocity.fixed_rows::<3>(3).into_owned();
+            let mut jt = *j;
+            let mut v = x.velocity;
+            for k in 0..2 {
+                // f_k = b_k · a: ḟ_k = ḃ_k · a + (a × b_k) · ω = 0.
+                let row = a.cross(&b[k]).transpose() * j.fixed_rows::<3>(3);
+                jt.row_mut(3 + k).copy_from(&row);
+                v[3 + k] = -wd.cross(&b[k]).dot(&a);
+            }
+            jt.row_mut(5).fill(0.0);
+            v[5] = 0.0;
+            TaskRows {
+                j: jt,
+                v,
+                free: [false, false, false, false, false, true],
+                axis: Some((a, b)),
+            }
+        }
+    }
+}
+
+/// Joint velocity and acceleration along a Cartesian path under a [`Task`],
+/// with optional null-space joint-limit avoidance ([`NullSpace`]); `None`
+/// where the task Jacobian is singular.
+///
+/// With the task rows `J_t q̇ = v` (`J_t = J`, `v = ẋ` for the full pose) and
+/// the null-space velocity `z = q̇₀` (0 without `null`):
+///
+/// `q̇ = z + J_tᵀ y`, `y = (J_t J_tᵀ)⁻¹ (v − J_t z)`, i.e.
+/// `q̇ = J_t⁺ v + (I − J_t⁺ J_t) z`,
+///
+/// and its exact time derivative along the motion: with the row-space
+/// requirement `J_t q̈ = r` (`r = ẍ − J̇ q̇` for the pose rows; the pointing
+/// rows' `r` follows from `d²/dt² (b_k · a) = 0`),
+///
+/// `q̈ = ż + J̇_tᵀ y + J_tᵀ ẏ`, `ẏ = (J_t J_tᵀ)⁻¹ (r − J_t ż − J_t J̇_tᵀ y)`,
+///
+/// where `ż = −k (s̈ ∇H + ṡ ∇²H q̇)`. Without `null` and for the full pose
+/// this is [`min_norm_rates`]. `q` is the configuration (for `∇H`), `pose`
+/// and `j` its FK and geometric Jacobian.
+pub fn path_rates<const N: usize>(
+    task: &Task,
+    q: &JointVector<N>,
+    pose: &RigidTransform,
+    j: &Jacobian<N>,
+    x: &CartesianSample,
+    null: Option<&NullSpace<N>>,
+) -> Option<(JointVector<N>, JointVector<N>)> {
+    if null.is_none() && *task == Task::Pose {
+        return min_norm_rates(j, &x.velocity, &x.acceleration);
+    }
+    let rows = task_rows(task, pose, j, x);
+    let on_path = ik::path_joints(j);
+    let mut a: SMatrix<f64, 6, 6> = rows.j * rows.j.transpose();
+    // A relative 1e-12 on the diagonal: a task whose rows are dependent
+    // everywhere (a 5-joint yaw-pitch-pitch-pitch-roll arm pointing its roll
+    // axis: the roll joint cannot change position or axis) has a singular
+    // `J_t J_tᵀ` but consistent rates; the tiny damping returns their
+    // minimum-norm solution, and changes a full-rank one by ~1e-12 relative.
+    let eps = 1e-12 * (a.trace() / 6.0).max(f64::MIN_POSITIVE);
+    for r in 0..6 {
+        if rows.free[r] {
+            a[(r, r)] = 1.0;
+        } else {
+            a[(r, r)] += eps;
+        }
+    }
+    let ch = a.cholesky()?;
+    let (sd, sdd) = null.map(|n| n.progress).unwrap_or((0.0, 0.0));
+    let (grad, hess) = match null {
+        Some(n) => n.cost_gradient(q, &on_path),
+        None => (JointVector::zeros(), JointVector::zeros()),
+    };
+    let k = null.map(|n| n.gain).unwrap_or(0.0);
+    let z = grad * (-k * sd);
+    let y = ch.solve(&(rows.v - rows.j * z));
+    let qd = z + rows.j.transpose() * y;
+
+    // Row-space requirement and the derivative of the task rows.
+    let jd = jacobian_dot(j, &qd);
+    let accel_all = x.acceleration - jd * qd;
+    let mut jtd = Jacobian::<N>::zeros();
+    let mut r = Vector6::zeros();
+    match task {
+        Task::Pose => {
+            jtd = jd;
+            r = accel_all;
+        }
+        Task::Position | Task::Weighted(_) => {
+            let w = match task {
+                Task::Weighted(w) => *w,
+                _ => [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+            };
+            for row in 0..6 {
+                jtd.set_row(row, &(jd.row(row) * w[row]));
+                r[row] = w[row] * accel_all[row];
+            }
+        }
+        Task::PositionAxis(_) => {
+            let (ax, b) = rows.axis.expect("the pointing task has an axis");
+            for row in 0..3 {
+                jtd.set_row(row, &jd.row(row));
+                r[row] = accel_all[row];
+            }
+            let jw = j.fixed_rows::<3>(3);
+            let jwd = jd.fixed_rows::<3>(3);
+            let omega: Vector3<f64> = jw * qd;
+            let wd: Vector3<f64> = x.velocity.fixed_rows::<3>(3).into_owned();
+            let wdd: Vector3<f64> = x.acceleration.fixed_rows::<3>(3).into_owned();
+            let ad = omega.cross(&ax);
+            for kk in 0..2 {
+                let bd = wd.cross(&b[kk]);
+                let bdd = wdd.cross(&b[kk]) + wd.cross(&bd);
+                let row = (ad.cross(&b[kk]) + ax.cross(&bd)).transpose() * jw
+                    + ax.cross(&b[kk]).transpose() * jwd;
+                jtd.row_mut(3 + kk).copy_from(&row);
+                r[3 + kk] = -(bdd.dot(&ax) + bd.dot(&ad)) - (row * qd)[0];
+            }
+        }
+    }
+    let zd = -(grad * sdd + hess.component_mul(&qd) * sd) * k;
+    let jty = jtd.transpose() * y;
+    let yd = ch.solve(&(r - rows.j * zd - rows.j * jty));
+    let qdd = zd + jty + rows.j.transpose() * yd;
+    Some((qd, qdd))
 }
 
 /// A sampled joint trajectory with its IK record (feature `alloc`).
@@ -544,6 +818,56 @@ impl<const N: usize> Reference<N> for JointPath<N> {
     }
 }
 
+/// The start configuration of a redundant arm moved along its self-motion
+/// manifold (the configurations that meet the same first target) to the
+/// nearest minimum of the joint-limit cost `H`: projected gradient steps
+/// `q ← IK(q − α (I − J⁺J) ∇H)` of at most 0.02 rad per joint, each
+/// re-solved onto the target, while `H` falls (at most 500).
+#[cfg(feature = "alloc")]
+fn best_start<const N: usize, R>(
+    robot: &R,
+    solver: &ik::LevenbergMarquardt,
+    target: &CartesianSample,
+    mut q: JointVector<N>,
+    null: &NullSpace<N>,
+    on_path: &[bool; N],
+) -> Result<JointVector<N>, IkError>
+where
+    R: Kinematics<N> + ?Sized,
+{
+    let still = CartesianSample {
+        velocity: Vector6::zeros(),
+        acceleration: Vector6::zeros(),
+        ..*target
+    };
+    let mut cost = null.cost(&q, on_path);
+    for _ in 0..500 {
+        let (pose, j) = robot.fk_jacobian(&q);
+        // (I − J⁺J)(−∇H): path_rates' q̇ at a standstill with ṡ = 1.
+        let unit = NullSpace {
+            progress: (1.0, 0.0),
+            gain: 1.0,
+            ..*null
+        };
+        let Some((dir, _)) = path_rates(&solver.task, &q, &pose, &j, &still, Some(&unit)) else {
+            break;
+        };
+        let big = dir.amax();
+        if big < 1e-9 {
+            break;
+        }
+        let trial = q + dir * (0.02 / big).min(1.0);
+        let sol = solver.solve(robot, &target.pose(), &trial)?;
+        let c = null.cost(&sol.q, on_path);
+        if !sol.converged || c >= cost {
+            break;
+        }
+        q = sol.q;
+        cost = c;
+    }
+    Ok(q)
+}
+
 /// IK along `path` sampled every `opts.dt`, from `seed` (feature `alloc`).
 ///
 /// Each sample is solved by [`ik::LevenbergMarquardt`] (joint limits inside
@@ -573,15 +897,32 @@ where
     R: Kinematics<N> + ?Sized,
     P: CartesianPath + ?Sized,
 {
-    if N < 6 {
-        return Err(PathError::TooFewJoints { dof: N });
-    }
     if !(opts.dt.is_finite() && opts.dt > 0.0) {
         return Err(PathError::InvalidOption {
             name: "dt",
             value: opts.dt,
         });
     }
+    if !(opts.null_space_gain.is_finite() && opts.null_space_gain >= 0.0) {
+        return Err(PathError::InvalidOption {
+            name: "null_space_gain",
+            value: opts.null_space_gain,
+        });
+    }
+    opts.task
+        .validate()
+        .map_err(|source| PathError::Ik { t: 0.0, source })?;
+    let constraints = opts.task.constraints();
+    let on_path = ik::path_joints(&robot.jacobian(seed));
+    let joints = on_path.iter().filter(|&&p| p).count();
+    if joints < constraints {
+        return Err(PathError::TooFewJoints {
+            joints,
+            constraints,
+        });
+    }
+    let redundant = joints > constraints && opts.null_space_gain > 0.0;
+    let (lower, upper) = (robot.q_min(), robot.q_max());
     // The sample count, and the memory for it, before any work: a duration
     // that is not finite, or more samples than memory holds, is an error,
     // not an abort.
@@ -609,10 +950,14 @@ where
     if !reserved {
         return Err(too_long);
     }
+    // The path's own null-space motion resolves the redundancy; the IK
+    // corrections stay row-space steps.
     let first = ik::LevenbergMarquardt {
         tolerances: opts.tolerances,
         max_iterations: opts.max_iterations,
         max_restarts: opts.first_sample_restarts,
+        task: opts.task,
+        null_space_gain: 0.0,
         ..ik::LevenbergMarquardt::default()
     };
     let warm = ik::LevenbergMarquardt {
@@ -635,7 +980,19 @@ where
                 orientation_error: sol.orientation_error,
             });
         }
-        let q = sol.q;
+        let mut q = sol.q;
+        let null = redundant.then(|| NullSpace {
+            gain: opts.null_space_gain,
+            lower,
+            upper,
+            progress: path.progress(t),
+        });
+        if k == 0 {
+            if let Some(n) = &null {
+                q = best_start(robot, &warm, &target, q, n, &on_path)
+                    .map_err(|source| PathError::Ik { t, source })?;
+            }
+        }
         if let Some(prev) = out.q.last() {
             let step: JointVector<N> = q - prev;
             let j = step.iamax();
@@ -647,8 +1004,8 @@ where
                 });
             }
         }
-        let jac = robot.jacobian(&q);
-        let (qd, qdd) = min_norm_rates(&jac, &target.velocity, &target.acceleration)
+        let (pose, jac) = robot.fk_jacobian(&q);
+        let (qd, qdd) = path_rates(&opts.task, &q, &pose, &jac, &target, null.as_ref())
             .ok_or(PathError::Singular { t })?;
         guess = q + qd * opts.dt + qdd * (0.5 * opts.dt * opts.dt);
         out.q.push(q);

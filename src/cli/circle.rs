@@ -16,12 +16,13 @@ use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
 use nalgebra::{Matrix3, Vector3};
-use symdyn::generated::{Panda, Ur5e};
+use symdyn::generated::{Hobby5, Panda, Ur5e};
+use symdyn::runtime::ik::{self, IkSolver};
 use symdyn::runtime::control::{Reference, ScaledGravity};
 use symdyn::runtime::identify::with_payload_at;
 use symdyn::runtime::simulate::{Sample, SimConfig, SimError, Simulator, State};
 use symdyn::runtime::trajectory::{
-    CartesianPath, Circle, JointPath, PathError, PathOptions, Plane, pose_error, solve_path,
+    CartesianPath, Circle, JointPath, PathError, PathOptions, Plane, solve_path,
 };
 use symdyn::runtime::{Dynamics, JointVector, Kinematics, so3};
 use symdyn::runtime::{GenericRobot, Inertia, Model, SpatialInertia};
@@ -31,6 +32,7 @@ use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_cou
 use super::controller::{self, ControllerGains, ControllerKind, Tuning};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
+use super::task::{self as task_arg, TaskKind};
 
 mod report;
 mod view;
@@ -50,7 +52,7 @@ pub enum PlaneArg {
 
 #[derive(Args, Debug)]
 pub struct CircleArgs {
-    /// Bundled robot with generated dynamics: ur5e or panda.
+    /// Bundled robot with generated dynamics: ur5e, panda or hobby5.
     #[arg(long, default_value = "ur5e", conflicts_with = "urdf")]
     robot: String,
     /// A URDF file instead (6 or 7 moving joints; generic dynamics, slower).
@@ -116,12 +118,29 @@ pub struct CircleArgs {
     /// Write the CSV only.
     #[arg(long)]
     no_plots: bool,
+    /// What of the circle's pose the tip follows: pose (default), position,
+    /// or axis (position + the tool z axis, free about it).
+    #[arg(long, value_enum, conflicts_with = "mask")]
+    task: Option<TaskKind>,
+    /// Pose-error components to follow, a subset of x,y,z,rx,ry,rz (base
+    /// axes), or six weights.
+    #[arg(long)]
+    mask: Option<String>,
+    /// Joint-limit avoidance gain k of a redundant arm's null-space motion
+    /// (q̇ = J⁺ẋ + (I − J⁺J) q̇₀, q̇₀ = −k ṡ ∇H); 0 for the minimum-norm path.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    null_space_gain: f64,
+    /// Fail when the circle cannot be drawn, instead of drawing the nearest
+    /// one that can.
+    #[arg(long)]
+    exact: bool,
 }
 
 pub fn run(a: CircleArgs) -> Result<(), CliError> {
     match select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())? {
         Selected::Ur5e(i) => run_robot(&Ur5e, &i, &a),
         Selected::Panda(i) => run_robot(&Panda, &i, &a),
+        Selected::Hobby5(i) => run_robot(&Hobby5, &i, &a),
         Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, &a),
         Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, &a),
     }
@@ -134,15 +153,15 @@ fn run_robot<const N: usize, R>(
     a: &CircleArgs,
 ) -> Result<(), CliError>
 where
-    R: Dynamics<N> + Clone,
+    R: Dynamics<N> + Clone + Sync,
 {
-    let task = Task::from_args(a, info)?;
-    let plan = plan(robot, &task, a, &info.name)?;
-    let run = simulate(robot, info, a, &task.circle, &plan.path)?;
+    let mut task = Task::from_args(a, info)?;
+    let plan = plan(robot, &mut task, a, &info.name)?;
+    let run = simulate(robot, info, a, &task, &plan.path)?;
     if let Some(e) = &run.failure {
         return Err(report::failed_run(&a.out, &run.rows, e));
     }
-    let metrics = Metrics::measure(robot, &task.circle, &plan.path, &run.rows);
+    let metrics = Metrics::measure(robot, &task, &plan.path, &run.rows);
     let mut written = report::write_files(a, &task.circle, &run.rows, &info.name, &metrics)?;
     if !a.no_plots {
         written.extend(view::write(a, &task.circle, &run.rows, &info.name)?);
@@ -167,6 +186,11 @@ struct Task<const N: usize> {
     plane: &'static str,
     /// IK seed for the first circle point.
     seed: JointVector<N>,
+    /// What of the pose the tip follows.
+    kind: ik::Task,
+    /// When the requested circle could not be drawn: why, and how far the
+    /// drawn one is from it (m).
+    moved: Option<(String, f64)>,
 }
 
 impl<const N: usize> Task<N> {
@@ -179,6 +203,8 @@ impl<const N: usize> Task<N> {
         check_positive("zeta", a.zeta, false)?;
         check_positive("payload", a.payload, true)?;
         check_positive("settle", a.settle, true)?;
+        check_positive("null-space-gain", a.null_space_gain, true)?;
+        let kind = task_arg::parse(a.task, a.mask.as_deref())?;
         if !a.gravity_scale.is_finite() {
             return Err("--gravity-scale must be finite".into());
         }
@@ -223,6 +249,8 @@ impl<const N: usize> Task<N> {
             circle,
             plane: plane_desc,
             seed,
+            kind,
+            moved: None,
         })
     }
 }
@@ -246,31 +274,235 @@ struct Plan<const N: usize> {
     time: Duration,
 }
 
-/// Solves IK at every `dt` sample of the circle.
+/// The smallest distance from a joint limit a drawable circle keeps, rad.
+const MIN_MARGIN: f64 = 0.05;
+
+/// Solves IK at every `dt` sample of the circle. A circle that cannot be
+/// drawn (IK fails along it, or it passes within [`MIN_MARGIN`] of a joint
+/// limit) is replaced by the nearest one that can, unless `--exact`.
 fn plan<const N: usize, R>(
     robot: &R,
-    task: &Task<N>,
+    task: &mut Task<N>,
     a: &CircleArgs,
     name: &str,
 ) -> Result<Plan<N>, CliError>
 where
-    R: Kinematics<N> + ?Sized,
+    R: Kinematics<N> + Sync + ?Sized,
 {
     let started = Instant::now();
     let opts = PathOptions {
         dt: a.dt,
+        task: task.kind,
+        null_space_gain: a.null_space_gain,
         ..PathOptions::default()
     };
-    let path = solve_path(robot, &task.circle, &task.seed, &opts).map_err(|e| {
-        format!(
-            "IK along the circle failed for {name}: {e}\nhint: {}",
-            path_hint(&e, a, &opts)
+    let (lower, upper) = (robot.q_min(), robot.q_max());
+    let seed = task.seed;
+    let attempt = |circle: &Circle| -> Result<JointPath<N>, PathError> {
+        solve_path(robot, circle, &seed, &opts)
+    };
+    let failure = match attempt(&task.circle) {
+        Ok(path) => {
+            let (margin, joint, k) = limit_margin(&path, &lower, &upper);
+            if margin >= MIN_MARGIN || a.exact {
+                return Ok(Plan {
+                    path,
+                    time: started.elapsed(),
+                });
+            }
+            format!(
+                "its path passes {margin:.3} rad from the limit of {} at t = {:.3} s, within \
+                 the {MIN_MARGIN} rad a drawable circle keeps",
+                robot.joint_names()[joint],
+                path.time(k)
+            )
+        }
+        Err(e) => {
+            let reachability = matches!(
+                e,
+                PathError::NotConverged { .. }
+                    | PathError::Discontinuous { .. }
+                    | PathError::Singular { .. }
+            );
+            if a.exact || !reachability {
+                return Err(format!(
+                    "IK along the circle failed for {name}: {e}\nhint: {}",
+                    path_hint(&e, a, &opts)
+                )
+                .into());
+            }
+            failure_reason(robot, &task.circle, &e, task.kind)
+        }
+    };
+    match nearest_circle(&task.circle, &attempt, &lower, &upper) {
+        Some((circle, path, distance)) => {
+            task.circle = circle;
+            task.moved = Some((failure, distance));
+            Ok(Plan {
+                path,
+                time: started.elapsed(),
+            })
+        }
+        None => Err(format!(
+            "{name} cannot draw this circle: {failure}; and no circle with the same radius, \
+             plane and orientation and its centre within {NEAREST_MAX} m of the requested one \
+             can be drawn (keeping {MIN_MARGIN} rad from every joint limit)\nhint: move it \
+             (--center/--radius/--zyz/--plane), or hold less of the pose (--task axis or \
+             --task position)"
         )
-    })?;
-    Ok(Plan {
-        path,
-        time: started.elapsed(),
-    })
+        .into()),
+    }
+}
+
+/// The smallest distance of any path sample's joint from its limits:
+/// `(margin, joint, sample)`.
+fn limit_margin<const N: usize>(
+    path: &JointPath<N>,
+    lower: &JointVector<N>,
+    upper: &JointVector<N>,
+) -> (f64, usize, usize) {
+    let mut worst = (f64::INFINITY, 0, 0);
+    for (k, q) in path.q.iter().enumerate() {
+        for i in 0..N {
+            let m = (q[i] - lower[i]).min(upper[i] - q[i]);
+            if m < worst.0 {
+                worst = (m, i, k);
+            }
+        }
+    }
+    worst
+}
+
+/// Why the circle's path fails, in one clause: for a point IK cannot meet,
+/// the best of a hundred restarts and the joints it holds at a limit.
+fn failure_reason<const N: usize, R>(
+    robot: &R,
+    circle: &Circle,
+    e: &PathError,
+    kind: ik::Task,
+) -> String
+where
+    R: Kinematics<N> + ?Sized,
+{
+    let t = match e {
+        PathError::NotConverged { t, .. } => *t,
+        PathError::Discontinuous { t, joint, step } => {
+            return format!(
+                "its IK path jumps between IK branches at t = {t:.3} s ({} moves {step:.3} rad \
+                 in one sample): no continuous path within the joint limits follows it",
+                robot.joint_names()[*joint]
+            );
+        }
+        PathError::Singular { t } => {
+            return format!("its path meets a singularity of the arm at t = {t:.3} s");
+        }
+        other => return other.to_string(),
+    };
+    let target = circle.sample(t);
+    let lm = ik::LevenbergMarquardt {
+        task: kind,
+        ..ik::LevenbergMarquardt::default()
+    };
+    let mid = JointVector::<N>::from_fn(|i, _| {
+        let (lo, hi) = (robot.q_min()[i], robot.q_max()[i]);
+        if lo.is_finite() && hi.is_finite() {
+            0.5 * (lo + hi)
+        } else {
+            0.0
+        }
+    });
+    let p = target.position;
+    let at = format!("the point ({:.3}, {:.3}, {:.3}) m at t = {t:.3} s", p.x, p.y, p.z);
+    match lm.solve(robot, &target.pose(), &mid) {
+        Ok(sol) if sol.converged => format!(
+            "no continuous IK path within the joint limits reaches {at} (a solution there \
+             exists only on another IK branch)"
+        ),
+        Ok(sol) => {
+            let (lo, hi) = (robot.q_min(), robot.q_max());
+            let names = robot.joint_names();
+            let pinned: Vec<&str> = (0..N)
+                .filter(|&i| (sol.q[i] - lo[i]).abs() < 1e-3 || (hi[i] - sol.q[i]).abs() < 1e-3)
+                .map(|i| names[i])
+                .collect();
+            let limits = if pinned.is_empty() {
+                String::new()
+            } else {
+                format!(", with {} at a limit", pinned.join(", "))
+            };
+            format!(
+                "{at} is out of reach within the joint limits (the best of {} IK attempts stays \
+                 {:.1e} m and {:.1e} rad away{limits})",
+                sol.restarts + 1,
+                sol.position_error,
+                sol.orientation_error
+            )
+        }
+        Err(e) => e.to_string(),
+    }
+}
+
+/// How far the nearest-circle search moves the centre, m.
+const NEAREST_MAX: f64 = 0.2;
+/// Its grid step, m.
+const NEAREST_STEP: f64 = 0.025;
+
+/// The nearest drawable circle: the same radius, plane, orientation and
+/// timing, the centre moved by the smallest offset on a grid of
+/// [`NEAREST_STEP`] in the circle's plane and along its normal, up to
+/// [`NEAREST_MAX`] (nearest first; among equals, the first in a fixed order),
+/// whose path keeps [`MIN_MARGIN`] from every limit.
+fn nearest_circle<const N: usize, F>(
+    circle: &Circle,
+    attempt: &F,
+    lower: &JointVector<N>,
+    upper: &JointVector<N>,
+) -> Option<(Circle, JointPath<N>, f64)>
+where
+    F: Fn(&Circle) -> Result<JointPath<N>, PathError> + Sync,
+{
+    use rayon::prelude::*;
+    let n = circle.u.cross(&circle.v);
+    let steps = (NEAREST_MAX / NEAREST_STEP).round() as i32;
+    let mut offsets: Vec<Vector3<f64>> = Vec::new();
+    for i in -steps..=steps {
+        for j in -steps..=steps {
+            for k in -steps..=steps {
+                let d = (circle.u * i as f64 + circle.v * j as f64 + n * k as f64) * NEAREST_STEP;
+                if d.norm() > 0.0 && d.norm() <= NEAREST_MAX + 1e-9 {
+                    offsets.push(d);
+                }
+            }
+        }
+    }
+    offsets.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+    // Shells of equal distance, each tried in parallel; the first shell
+    // with a drawable circle wins.
+    let mut start = 0;
+    while start < offsets.len() {
+        let r = offsets[start].norm();
+        let end = offsets[start..]
+            .iter()
+            .position(|d| d.norm() > r + 1e-9)
+            .map_or(offsets.len(), |p| start + p);
+        let found = offsets[start..end].par_iter().find_first(|d| {
+            let c = Circle {
+                center: circle.center + **d,
+                ..*circle
+            };
+            attempt(&c).is_ok_and(|p| limit_margin(&p, lower, upper).0 >= MIN_MARGIN)
+        });
+        if let Some(d) = found {
+            let c = Circle {
+                center: circle.center + *d,
+                ..*circle
+            };
+            let path = attempt(&c).ok()?;
+            return Some((c, path, d.norm()));
+        }
+        start = end;
+    }
+    None
 }
 
 /// What to change when the path fails, naming the options that cause it.
@@ -327,13 +559,19 @@ struct Row<const N: usize> {
 
 impl<const N: usize> Row<N> {
     /// The row for sample `s` of the lap along `circle`/`path`.
-    fn record<R>(robot: &R, circle: &Circle, path: &JointPath<N>, s: &Sample<N>) -> Self
+    fn record<R>(
+        robot: &R,
+        circle: &Circle,
+        kind: ik::Task,
+        path: &JointPath<N>,
+        s: &Sample<N>,
+    ) -> Self
     where
         R: Kinematics<N> + ?Sized,
     {
         let pose = robot.fk(&s.q);
         let target = circle.sample(s.t.min(circle.period));
-        let (_, _, eo) = pose_error(&pose, &target.pose());
+        let (_, eo) = kind.errors(&pose, &target.pose());
         Self {
             t: s.t,
             q: s.q,
@@ -405,12 +643,13 @@ fn simulate<const N: usize, R>(
     robot: &R,
     info: &RobotInfo<N>,
     a: &CircleArgs,
-    circle: &Circle,
+    task: &Task<N>,
     path: &JointPath<N>,
 ) -> Result<Run<N>, CliError>
 where
     R: Dynamics<N> + Clone,
 {
+    let circle = &task.circle;
     // The payload enters the plant through its inertial parameters (the
     // parametric path: `identify::with_payload_at` on the tip link), so the
     // plant is the generic runtime over the modified model.
@@ -446,7 +685,7 @@ where
     let mut progress = Progress::new("simulating", steps + 1);
     let started = Instant::now();
     let result = sim.run(State::at_rest(q0), duration, controller.as_mut(), |s| {
-        rows.push(Row::record(robot, circle, path, s));
+        rows.push(Row::record(robot, circle, task.kind, path, s));
         progress.update(rows.len());
     });
     progress.finish();
@@ -480,7 +719,12 @@ struct PathQuality {
 }
 
 impl PathQuality {
-    fn measure<const N: usize, R>(robot: &R, circle: &Circle, path: &JointPath<N>) -> Self
+    fn measure<const N: usize, R>(
+        robot: &R,
+        circle: &Circle,
+        kind: ik::Task,
+        path: &JointPath<N>,
+    ) -> Self
     where
         R: Kinematics<N> + ?Sized,
     {
@@ -488,7 +732,7 @@ impl PathQuality {
         for (k, q) in path.q.iter().enumerate() {
             let target = circle.sample(path.time(k));
             let pose = robot.fk(q);
-            let (_, ep, eo) = pose_error(&pose, &target.pose());
+            let (ep, eo) = kind.errors(&pose, &target.pose());
             dev_max = dev_max.max(ep);
             dev_sq += ep * ep;
             geo_max = geo_max.max(circle.distance(&pose.translation));
@@ -539,20 +783,53 @@ impl<const N: usize> Tracking<N> {
     }
 }
 
+/// The closest approach to a joint limit: margin (rad or m), joint name, time.
+struct Margin {
+    margin: f64,
+    joint: String,
+    t: f64,
+}
+
 /// The measurements the report shows.
 struct Metrics<const N: usize> {
     path: PathQuality,
     tracking: Tracking<N>,
+    /// Of the planned path and of the simulated motion.
+    path_margin: Margin,
+    sim_margin: Margin,
 }
 
 impl<const N: usize> Metrics<N> {
-    fn measure<R>(robot: &R, circle: &Circle, path: &JointPath<N>, rows: &[Row<N>]) -> Self
+    fn measure<R>(robot: &R, task: &Task<N>, path: &JointPath<N>, rows: &[Row<N>]) -> Self
     where
         R: Kinematics<N> + ?Sized,
     {
+        let (lower, upper) = (robot.q_min(), robot.q_max());
+        let names = robot.joint_names();
+        let (m, j, k) = limit_margin(path, &lower, &upper);
+        let path_margin = Margin {
+            margin: m,
+            joint: names[j].to_string(),
+            t: path.time(k),
+        };
+        let mut sim = (f64::INFINITY, 0, 0.0);
+        for r in rows {
+            for i in 0..N {
+                let m = (r.q[i] - lower[i]).min(upper[i] - r.q[i]);
+                if m < sim.0 {
+                    sim = (m, i, r.t);
+                }
+            }
+        }
         Self {
-            path: PathQuality::measure(robot, circle, path),
+            path: PathQuality::measure(robot, &task.circle, task.kind, path),
             tracking: Tracking::measure(rows),
+            path_margin,
+            sim_margin: Margin {
+                margin: sim.0,
+                joint: names[sim.1].to_string(),
+                t: sim.2,
+            },
         }
     }
 }

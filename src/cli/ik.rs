@@ -7,14 +7,17 @@ use clap::{Args, ValueEnum};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use serde::Serialize;
-use symdyn::generated::{Awkward, Panda, Planar2r, Ur5e, awkward, panda, planar2r, ur5e};
+use symdyn::generated::{
+    Awkward, Hobby5, Panda, Planar2r, Ur5e, awkward, hobby5, panda, planar2r, ur5e,
+};
 use symdyn::runtime::ik::{
     IkSolution, IkSolver, JointLimits, LevenbergMarquardt, NewtonRaphson, OrientationError,
-    PseudoInverse, Solver, Tolerances,
+    PseudoInverse, Solver, Task, Tolerances,
 };
 use symdyn::runtime::{GenericRobot, JointVector, Kinematics, RigidTransform, so3};
 
 use super::args::{check_out_file, check_positive};
+use super::task::{self, TaskKind};
 use super::{CliError, load_model};
 
 /// Orientation error of the Newton-Raphson solvers.
@@ -43,14 +46,14 @@ enum SolverKind {
                         output) are in radians (metres for prismatic joints)."
 )]
 pub struct IkArgs {
-    /// A bundled robot: planar2r, ur5e, panda, awkward.
+    /// A bundled robot: planar2r, ur5e, panda, awkward, hobby5.
     #[arg(long, conflicts_with = "urdf", required_unless_present = "urdf")]
     robot: Option<String>,
     /// A URDF file (any robot up to 16 DoF).
     #[arg(long)]
     urdf: Option<PathBuf>,
     /// Tip link; default: the robot's single leaf (a robot with several, such
-    /// as awkward, needs it). A bundled robot with another tip than its
+    /// as awkward, needs it; hobby5 defaults to its tool). A bundled robot with another tip than its
     /// generated one is solved on generic kinematics.
     #[arg(long)]
     tip: Option<String>,
@@ -92,6 +95,14 @@ pub struct IkArgs {
     /// Iteration limit, 1 to 1000000 (per attempt for LM).
     #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1_000_000))]
     max_iterations: Option<usize>,
+    /// What of the target to meet: pose (default), position, or axis
+    /// (position + the tool z axis; free about it). --solver lm only.
+    #[arg(long, value_enum, conflicts_with = "mask")]
+    task: Option<TaskKind>,
+    /// Pose-error components to meet, a subset of x,y,z,rx,ry,rz (base axes),
+    /// or six weights "wx,wy,wz,wrx,wry,wrz". --solver lm only.
+    #[arg(long)]
+    mask: Option<String>,
     /// Print the single-target result as JSON.
     #[arg(long)]
     json: bool,
@@ -115,7 +126,16 @@ impl IkArgs {
         if let Some(out) = &self.out {
             check_out_file(out, "--out")?;
         }
+        if self.task()? != Task::Pose && !matches!(self.solver, SolverKind::Lm) {
+            return Err("--task and --mask need --solver lm (the Newton-Raphson solvers \
+                        meet the full pose)"
+                .into());
+        }
         Ok(())
+    }
+
+    fn task(&self) -> Result<Task, CliError> {
+        task::parse(self.task, self.mask.as_deref())
     }
 
     fn solver(&self) -> Solver {
@@ -127,6 +147,8 @@ impl IkArgs {
             SolverKind::Lm => {
                 let mut lm = LevenbergMarquardt {
                     tolerances,
+                    // Checked in `check`.
+                    task: self.task().unwrap_or_default(),
                     ..LevenbergMarquardt::default()
                 };
                 if let Some(n) = self.max_iterations {
@@ -191,6 +213,8 @@ fn default_seed<const N: usize>(robot: &impl Kinematics<N>) -> JointVector<N> {
 #[derive(Serialize)]
 struct Report<'a> {
     tip: &'a str,
+    task: String,
+    path_joints: usize,
     converged: bool,
     iterations: usize,
     restarts: usize,
@@ -234,8 +258,11 @@ fn single<const N: usize, R: Kinematics<N>>(
     let sol = a.solver().solve(robot, &target, &seed)?;
     let elapsed = started.elapsed();
     let names = robot.joint_names();
+    let task = a.task()?;
     let report = Report {
         tip,
+        task: task::describe(&task),
+        path_joints: sol.path_joints,
         converged: sol.converged,
         iterations: sol.iterations,
         restarts: sol.restarts,
@@ -264,9 +291,18 @@ fn single<const N: usize, R: Kinematics<N>>(
             sol.restarts,
             elapsed.as_secs_f64() * 1e6
         );
-        let _ = writeln!(text, "tip link           {tip}");
+        let _ = writeln!(
+            text,
+            "tip link           {tip} ({} joints on its path)",
+            sol.path_joints
+        );
+        let _ = writeln!(text, "task               {}", report.task);
         let _ = writeln!(text, "position error     {:.3e} m", sol.position_error);
-        let _ = writeln!(text, "orientation error  {:.3e} rad", sol.orientation_error);
+        let label = match task {
+            Task::PositionAxis(_) => "tool-axis error   ",
+            _ => "orientation error ",
+        };
+        let _ = writeln!(text, "{label} {:.3e} rad", sol.orientation_error);
         if sol.singular_iterations > 0 {
             let _ = writeln!(
                 text,
@@ -287,6 +323,8 @@ fn single<const N: usize, R: Kinematics<N>>(
     std::io::stdout().write_all(text.as_bytes())?;
     if sol.converged {
         Ok(())
+    } else if let Some(hint) = task::too_few_joints_hint(&task, sol.path_joints) {
+        Err(format!("IK did not converge: {hint}").into())
     } else {
         Err("IK did not converge".into())
     }
@@ -501,6 +539,14 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
         failed.len(),
     )?;
     writeln!(err, "wrote {}", out.display())?;
+    let path_joints = results
+        .iter()
+        .find_map(|r| r.as_ref().ok().map(|s| s.path_joints));
+    if let (false, Some(n)) = (failed.is_empty(), path_joints) {
+        if let Some(hint) = task::too_few_joints_hint(&a.task()?, n) {
+            writeln!(err, "hint: {hint}")?;
+        }
+    }
     Ok(())
 }
 
@@ -521,7 +567,11 @@ pub fn run(a: IkArgs) -> Result<(), CliError> {
     let model = load_model(a.robot.as_deref(), a.urdf.as_deref())?;
     // The tip: named, or the single leaf; several leaves and none named is an
     // error listing them, as in every command.
-    let tip = model.tip(a.tip.as_deref())?.link.clone();
+    let default_tip = a
+        .robot
+        .as_deref()
+        .and_then(|r| super::robot::default_tip(a.urdf.as_deref(), r));
+    let tip = model.tip(a.tip.as_deref().or(default_tip))?.link.clone();
     // A bundled robot with its generated tip runs on its generated code.
     let generated = |tips: &[&str]| tips.first() == Some(&tip.as_str());
     match a.robot.as_deref() {
@@ -533,6 +583,7 @@ pub fn run(a: IkArgs) -> Result<(), CliError> {
         Some("awkward") if generated(&awkward::TIP_LINKS) => {
             return with_robot(&Awkward, &tip, &a);
         }
+        Some("hobby5") if generated(&hobby5::TIP_LINKS) => return with_robot(&Hobby5, &tip, &a),
         _ => {}
     }
     macro_rules! generic {

@@ -14,6 +14,7 @@ mod plot;
 mod progress;
 mod robot;
 mod simulate;
+mod task;
 
 /// Robot kinematics and dynamics generated from URDF.
 #[derive(Parser, Debug)]

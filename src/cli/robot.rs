@@ -62,6 +62,8 @@ pub enum Selected {
     Ur5e(RobotInfo<6>),
     /// The generated Panda.
     Panda(RobotInfo<7>),
+    /// The generated 5-joint hobby arm (and its gripper jaw), tip `tool`.
+    Hobby5(RobotInfo<6>),
     /// A 6-DoF URDF with generic dynamics.
     Generic6(Box<GenericRobot<6>>, RobotInfo<6>),
     /// A 7-DoF URDF with generic dynamics.
@@ -94,10 +96,11 @@ pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Sel
             let generated = match robot {
                 "ur5e" => Some(symdyn::generated::ur5e::TIP_LINKS[0]),
                 "panda" => Some(symdyn::generated::panda::TIP_LINKS[0]),
+                "hobby5" => Some(symdyn::generated::hobby5::TIP_LINKS[0]),
                 _ => {
                     return Err(format!(
                         "robot \"{robot}\" has {} moving joints; this command needs a 6- or 7-DoF arm \
-                         (bundled: ur5e, panda; or --urdf FILE)",
+                         (bundled: ur5e, panda, hobby5; or --urdf FILE)",
                         model.dof()
                     )
                     .into());
@@ -114,10 +117,11 @@ pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Sel
         )
         .into());
     }
-    let tip = model.tip(tip)?.link.clone();
+    let tip = model.tip(tip.or(default_tip(urdf, robot)))?.link.clone();
     if generated_tip == Some(tip.as_str()) {
         return Ok(match robot {
             "ur5e" => Selected::Ur5e(RobotInfo::from_model(&model, &tip, Some(UR5E_IK_SEED))),
+            "hobby5" => Selected::Hobby5(RobotInfo::from_model(&model, &tip, None)),
             _ => Selected::Panda(RobotInfo::from_model(&model, &tip, Some(PANDA_READY))),
         });
     }
@@ -130,6 +134,12 @@ pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Sel
         let i = RobotInfo::<7>::from_model(&model, &tip, bundled.then_some(PANDA_READY));
         Selected::Generic7(Box::new(GenericRobot::new(model, Some(&tip))?), i)
     })
+}
+
+/// The tip a bundled robot uses when `--tip` is not given and it has several
+/// leaves: `tool` for hobby5 (its other leaf is the gripper jaw).
+pub fn default_tip(urdf: Option<&Path>, robot: &str) -> Option<&'static str> {
+    (urdf.is_none() && robot == "hobby5").then_some("tool")
 }
 
 /// Parses a per-joint vector given on the command line.

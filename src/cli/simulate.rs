@@ -95,6 +95,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     match select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())? {
         Selected::Ur5e(i) => run_robot(&Ur5e, &i, Some(UR5E_HOLD), &a),
         Selected::Panda(i) => run_robot(&Panda, &i, Some(PANDA_HOLD), &a),
+        Selected::Hobby5(i) => run_robot(&symdyn::generated::Hobby5, &i, None, &a),
         Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, None, &a),
         Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, None, &a),
     }

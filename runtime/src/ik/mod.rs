@@ -55,6 +55,7 @@ pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error}
 pub use pseudo_inverse::PseudoInverse;
 pub use rng::SplitMix64;
 pub use task::Task;
+pub(crate) use task::basis_across;
 
 #[cfg(not(feature = "std"))]
 use crate::math::Float;

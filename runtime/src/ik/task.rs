@@ -120,6 +120,24 @@ impl Task {
         }
     }
 
+    /// The constrained position error (m) and orientation error (rad) of
+    /// `pose` against `target`: what the solver's tolerances apply to (see
+    /// [`IkSolution`](super::IkSolution)).
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use symdyn_runtime::{RigidTransform, ik::Task, so3};
+    /// let pose = RigidTransform::identity();
+    /// // Turned about the tool z axis only: the pointing task sees no error.
+    /// let target = RigidTransform { rotation: so3::exp(&Vector3::new(0.0, 0.0, 0.7)), ..pose };
+    /// assert!(Task::PositionAxis(Vector3::z()).errors(&pose, &target).1 < 1e-15);
+    /// assert!((Task::Pose.errors(&pose, &target).1 - 0.7).abs() < 1e-15);
+    /// ```
+    pub fn errors(&self, pose: &RigidTransform, target: &RigidTransform) -> (f64, f64) {
+        let t = self.error(pose, target, &Jacobian::<1>::zeros());
+        (t.position, t.orientation)
+    }
+
     /// The task error of `pose` against `target` and the task Jacobian from
     /// the geometric Jacobian `j` (both in base axes).
     pub(crate) fn error<const N: usize>(

@@ -77,6 +77,16 @@ pub(super) fn summary<const N: usize>(
     path_table(&mut out, &metrics.path);
     let _ = writeln!(out);
     tracking_table(&mut out, &metrics.tracking);
+    for (what, m) in [
+        ("joint-limit margin, path", &metrics.path_margin),
+        ("joint-limit margin, simulated", &metrics.sim_margin),
+    ] {
+        let _ = writeln!(
+            out,
+            "  {what:<48} {:>11.4} rad  ({} at t = {:.3} s)",
+            m.margin, m.joint, m.t
+        );
+    }
     let _ = writeln!(out);
     torque_table(
         &mut out,
@@ -126,9 +136,9 @@ fn setup<const N: usize>(
     let _ = writeln!(
         out,
         "  circle: centre ({:.3}, {:.3}, {:.3}) m, radius {} m, ZYZ ({}°, {}°, {}°) held, plane {} (u = {}, v = {})",
-        a.center[0],
-        a.center[1],
-        a.center[2],
+        circle.center[0],
+        circle.center[1],
+        circle.center[2],
         a.radius,
         a.zyz[0],
         a.zyz[1],
@@ -136,6 +146,20 @@ fn setup<const N: usize>(
         task.plane,
         axis_name(&circle.u),
         axis_name(&circle.v)
+    );
+    if let Some((why, moved)) = &task.moved {
+        let _ = writeln!(
+            out,
+            "  note: the requested circle (centre ({:.3}, {:.3}, {:.3}) m) cannot be drawn: {why}; \
+             drawing the nearest one that can, its centre moved {moved:.3} m",
+            a.center[0], a.center[1], a.center[2]
+        );
+    }
+    let _ = writeln!(
+        out,
+        "  task: {}; null-space gain {} (joint-limit avoidance of a redundant arm)",
+        super::task_arg::describe(&task.kind),
+        a.null_space_gain
     );
     let _ = writeln!(
         out,
