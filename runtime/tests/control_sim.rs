@@ -22,9 +22,10 @@ use symdyn_runtime::control::{
     ScaledGravity, WithPayload, predicted_steady_state_error,
 };
 use symdyn_runtime::simulate::{Integrator, Quantity, SimConfig, SimError, Simulator, State};
+use symdyn_runtime::ik::Task;
 use symdyn_runtime::trajectory::{
-    CartesianPath, Circle, PathOptions, Plane, jacobian_dot, min_norm_rates, pose_error,
-    solve_path, tool_z_along_base_x,
+    CartesianPath, Circle, NullSpace, PathOptions, Plane, jacobian_dot, min_norm_rates,
+    path_rates, pose_error, solve_path, tool_z_along_base_x,
 };
 use symdyn_runtime::{Dynamics, JointVector, Kinematics};
 
@@ -899,7 +900,105 @@ fn too_few_joints_is_an_error() {
         &PathOptions::default(),
     )
     .unwrap_err();
-    assert!(err.to_string().contains("needs at least 6"));
+    assert!(
+        err.to_string()
+            .contains("the tip has 2 joints on its path, fewer than the 6 constraints"),
+        "{err}"
+    );
+}
+
+/// `path_rates`' q̈ is the time derivative of its q̇ along the motion, with
+/// the null-space term (Panda, full pose and position only) and for the
+/// pointing task of a 5-joint arm (hobby5, whose task Jacobian is rank
+/// deficient: the roll joint turns the tool about its own axis), at samples
+/// of solved paths: central differences of the velocity field `q̇(q, t)`
+/// along the flow, step 1e-6 s (truncation ~1e-12 · q⁗, rounding
+/// ~1e-16 / 1e-6 relative: 1e-6 relative is ample). Also the path itself: its
+/// q̇ matches central differences of q to O(dt²) (halving dt quarters it).
+#[cfg_attr(debug_assertions, ignore = "release only: three IK paths")]
+#[test]
+fn path_rates_are_consistent_with_null_space_and_tasks() {
+    fn check<const N: usize, R: Kinematics<N>>(
+        robot: &R,
+        circle: &Circle,
+        seed: JointVector<N>,
+        task: Task,
+        expect_null: bool,
+    ) {
+        let opts = PathOptions {
+            task,
+            ..PathOptions::default()
+        };
+        let path = solve_path(robot, circle, &seed, &opts).unwrap();
+        let (lo, hi) = (robot.q_min(), robot.q_max());
+        let null_at = |t: f64| NullSpace {
+            gain: opts.null_space_gain,
+            lower: lo,
+            upper: hi,
+            progress: circle.progress(t),
+        };
+        let mut null_part = 0.0f64;
+        for k in (100..path.len() - 100).step_by(197) {
+            let t = path.time(k);
+            let q = path.q[k];
+            let field = |s: f64, qd: &JointVector<N>| {
+                let qs = q + qd * s;
+                let (pose, j) = robot.fk_jacobian(&qs);
+                let n = null_at(t + s);
+                path_rates(&task, &qs, &pose, &j, &circle.sample(t + s), expect_null.then_some(&n))
+                    .unwrap()
+            };
+            let (qd, qdd) = field(0.0, &JointVector::zeros());
+            assert!((qd - path.qd[k]).amax() < 1e-12, "the path's q̇ is path_rates'");
+            let h = 1e-6;
+            let fd = (field(h, &qd).0 - field(-h, &qd).0) / (2.0 * h);
+            assert!(
+                (fd - qdd).amax() < 1e-6 * (1.0 + qdd.amax()),
+                "t = {t}: q̈ vs d/dt q̇: {:e} (|q̈| {:e})",
+                (fd - qdd).amax(),
+                qdd.amax()
+            );
+            if expect_null {
+                let (pose, j) = robot.fk_jacobian(&q);
+                let plain = path_rates(&task, &q, &pose, &j, &circle.sample(t), None).unwrap();
+                null_part = null_part.max((plain.0 - qd).amax());
+            }
+        }
+        if expect_null {
+            assert!(null_part > 1e-4, "the null-space motion is there: {null_part:e}");
+        }
+        // The sampled path against its q̇, at dt and dt/2, with IK tolerances
+        // of 1e-13 (at 1e-10 the joint noise over 2·dt, ~1e-6 rad/s, hides the
+        // O(dt²) truncation of a slow path).
+        let tight = symdyn_runtime::ik::Tolerances {
+            position: 1e-13,
+            orientation: 1e-13,
+        };
+        let mismatch = |dt: f64| {
+            let o = PathOptions {
+                dt,
+                tolerances: tight,
+                ..opts
+            };
+            let p = solve_path(robot, circle, &seed, &o).unwrap();
+            (1..p.len() - 1)
+                .map(|k| ((p.q[k + 1] - p.q[k - 1]) / (2.0 * dt) - p.qd[k]).amax())
+                .fold(0.0, f64::max)
+        };
+        let (m1, m2) = (mismatch(1e-3), mismatch(5e-4));
+        eprintln!("q̇ vs differences of q: {m1:.2e} (1 ms), {m2:.2e} (0.5 ms)");
+        assert!(m1 < 1e-4 && m2 < 0.4 * m1, "{m1:e} {m2:e}");
+    }
+    let ready = JointVector::<7>::from([0.0, -PI / 4.0, 0.0, -3.0 * PI / 4.0, 0.0, PI / 2.0, PI / 4.0]);
+    // The nearest circle to the lecture's that the Panda can draw (`symdyn circle --robot panda`).
+    let mut panda_circle = Circle::default_task(4.0);
+    panda_circle.center = Vector3::new(0.35, -0.05, 0.5);
+    check(&Panda, &panda_circle, ready, Task::Pose, true);
+    check(&Panda, &Circle::default_task(4.0), ready, Task::Position, true);
+    let down = symdyn_runtime::so3::zyz_to_matrix(0.0, PI, 0.0);
+    let table = Circle::new(Vector3::new(0.145, 0.0, 0.1), 0.03, down, Plane::Xy, 4.0);
+    let mid = JointVector::<6>::from([0.0, 0.0, 0.4, 0.0, 0.0, 0.45]);
+    check(&symdyn_generated::Hobby5, &table, mid, Task::PositionAxis(Vector3::z()), false);
 }
 
 /// `min_norm_rates`' q̈ is the time derivative of `q̇ = J⁺(q) ẋ` along the motion,
@@ -983,6 +1082,12 @@ fn redundant_panda_circle() {
             &seed,
             &PathOptions {
                 dt,
+                // The joint noise of 1e-10 IK tolerances over 2·dt (~1e-7
+                // rad/s) would blur the O(dt²) ratio at 0.5 ms.
+                tolerances: symdyn_runtime::ik::Tolerances {
+                    position: 1e-13,
+                    orientation: 1e-13,
+                },
                 ..PathOptions::default()
             },
         )
