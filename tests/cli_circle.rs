@@ -74,10 +74,20 @@ fn circle_errors_are_clear_and_non_zero() {
         (vec!["circle", "--robot", "nosuch"], "unknown robot"),
         (vec!["circle", "--seed", "1", "2"], "needs 6 values"),
         (vec!["circle", "--period", "0"], "--period must be"),
-        // The lecture circle is outside the Panda's reach within its limits.
+        // The lecture circle is outside the Panda's reach within its limits:
+        // with --exact that is the error (without, the nearest is drawn).
         (
-            vec!["circle", "--robot", "panda", "--no-plots"],
+            vec!["circle", "--robot", "panda", "--no-plots", "--exact"],
             "IK along the circle failed",
+        ),
+        // The 5-joint arm cannot reach it, nor any circle near it.
+        (
+            vec!["circle", "--robot", "hobby5", "--task", "axis", "--no-plots"],
+            "hobby5 cannot draw this circle: the point (0.400, 0.100, 0.400) m at t = 0.000 s is out of reach",
+        ),
+        (
+            vec!["circle", "--robot", "hobby5", "--no-plots"],
+            "the tip has 5 joints on its path, fewer than the 6 constraints",
         ),
     ] {
         let out = symdyn()
@@ -92,6 +102,96 @@ fn circle_errors_are_clear_and_non_zero() {
             stderr.starts_with("error: ") && stderr.contains(needle),
             "{args:?}: {stderr}"
         );
+    }
+}
+
+/// Reads circle.csv: the rows as numbers.
+fn csv_rows(dir: &std::path::Path) -> Vec<Vec<f64>> {
+    let csv = std::fs::read_to_string(dir.join("circle.csv")).unwrap();
+    csv.lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
+        .collect()
+}
+
+/// The redundant Panda: the lecture's circle is out of its reach within the
+/// joint limits, so `circle` says why in one line and draws the nearest one
+/// it can (null-space joint-limit avoidance on), tracked by computed torque
+/// to the UR5e's tolerance (< 1 mm at every sample) with every joint inside
+/// its limits by the reported margin.
+#[cfg_attr(debug_assertions, ignore = "release only: a 4 s closed-loop simulation")]
+#[test]
+fn panda_draws_the_nearest_circle_inside_its_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = symdyn()
+        .args(["circle", "--robot", "panda", "--no-plots", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    let note: Vec<&str> = stdout.lines().filter(|l| l.contains("note:")).collect();
+    assert_eq!(note.len(), 1, "{stdout}");
+    assert!(
+        note[0].contains("the requested circle (centre (0.400, 0.000, 0.400) m) cannot be drawn")
+            && note[0].contains("panda_joint5 at a limit")
+            && note[0].contains("drawing the nearest one that can"),
+        "{stdout}"
+    );
+    let margin = |label: &str| -> f64 {
+        let line = stdout.lines().find(|l| l.contains(label)).unwrap();
+        line[line.find(label).unwrap() + label.len()..]
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (path_margin, sim_margin) = (
+        margin("joint-limit margin, path"),
+        margin("joint-limit margin, simulated"),
+    );
+    assert!(path_margin >= 0.05 && sim_margin > 0.0, "{stdout}");
+    let model = symdyn::runtime::Model::from_urdf_str(
+        symdyn::generated::bundled_urdf("panda").unwrap().1,
+        "panda.urdf",
+    )
+    .unwrap();
+    let rows = csv_rows(dir.path());
+    assert_eq!(rows.len(), 4001);
+    let mut closest = f64::INFINITY;
+    for r in &rows {
+        let e = ((r[22] - r[25]).powi(2) + (r[23] - r[26]).powi(2) + (r[24] - r[27]).powi(2)).sqrt();
+        assert!(e < 1e-3, "tracking error {e} at t = {}", r[0]);
+        for (i, j) in model.joints.iter().enumerate() {
+            closest = closest.min((r[1 + i] - j.lower).min(j.upper - r[1 + i]));
+        }
+    }
+    // The CSV's q (printed to 6 significant digits or more) gives the margin.
+    assert!((closest - sim_margin).abs() < 1e-4, "{closest} vs {sim_margin}");
+}
+
+/// The 5-joint arm draws a circle on a table holding its tool axis (down)
+/// with `--task axis`, tracked to < 1 mm.
+#[cfg_attr(debug_assertions, ignore = "release only: a 4 s closed-loop simulation")]
+#[test]
+fn hobby5_draws_with_the_tool_axis_held() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = symdyn()
+        .args([
+            "circle", "--robot", "hobby5", "--task", "axis", "--zyz", "0", "180", "0", "--plane",
+            "xy", "--center", "0.145", "0", "0.1", "--radius", "0.03", "--no-plots", "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("task: position + tool z axis (5 constraints)"), "{stdout}");
+    assert!(!stdout.contains("note:"), "{stdout}");
+    for r in csv_rows(dir.path()) {
+        let e = ((r[19] - r[22]).powi(2) + (r[20] - r[23]).powi(2) + (r[21] - r[24]).powi(2)).sqrt();
+        assert!(e < 1e-3, "tracking error {e} at t = {}", r[0]);
     }
 }
 

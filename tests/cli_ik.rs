@@ -206,3 +206,44 @@ fn bad_single_targets_are_clear_errors() {
         "{stderr}"
     );
 }
+
+/// The 5-joint hobby5 (tool tip by default; its jaw is off the path): a full
+/// pose it cannot meet fails with the hint naming the joint count and the
+/// tasks; the same target with `--task axis` or `--mask x,y,z,rx,ry`
+/// (tool z is base −z here, so rz is the roll about it) converges; bad
+/// masks and a mask with a Newton-Raphson solver are refused.
+#[test]
+fn tasks_and_masks_on_a_five_joint_arm() {
+    // Pointing down at a reachable point, rolled 180° about the tool axis from
+    // the arm's own pose there (beyond the wrist roll's ±2.6 rad).
+    let target = "0.165 0.051 0.102 180 180 0";
+    let (ok, stdout, stderr) = symdyn(&["ik", "--robot", "hobby5", "--target", target]);
+    assert!(!ok, "{stdout}");
+    assert!(stdout.contains("tool (5 joints on its path)"), "{stdout}");
+    assert!(
+        stderr.contains("this tip has 5 joints on its path, so a full 6-D pose is generally unreachable; use --task axis"),
+        "{stderr}"
+    );
+    for extra in [&["--task", "axis"][..], &["--mask", "x,y,z,rx,ry"][..]] {
+        let mut args = vec!["ik", "--robot", "hobby5", "--target", target, "--json"];
+        args.extend_from_slice(extra);
+        let (ok, stdout, stderr) = symdyn(&args);
+        assert!(ok, "{extra:?}: {stdout}{stderr}");
+        let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+        assert_eq!(v["path_joints"], 5);
+        assert!(v["position_error"].as_f64().unwrap() < 1e-6);
+        let gripper = &v["joints"][5];
+        assert_eq!(gripper[0], "gripper");
+    }
+    for (args, needle) in [
+        (&["--mask", "x,y,q"][..], "unknown component \"q\""),
+        (&["--mask", "1,1,1"][..], "3 weights, not 6"),
+        (&["--mask", "0,0,0,0,0,0"][..], "no component has a positive weight"),
+        (&["--task", "axis", "--solver", "nr"][..], "need --solver lm"),
+    ] {
+        let mut all = vec!["ik", "--robot", "hobby5", "--target", target];
+        all.extend_from_slice(args);
+        let (ok, _, stderr) = symdyn(&all);
+        assert!(!ok && stderr.contains(needle), "{args:?}: {stderr}");
+    }
+}
