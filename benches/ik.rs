@@ -271,8 +271,12 @@ fn tasks(targets: usize) {
     }
     t.sort_by(f64::total_cmp);
     let n = problems.len() as f64;
-    println!("\n## hobby5 (5 joints on the tip path + gripper jaw), position + tool z axis, {targets} problems\n");
-    println!("| solver | success (verified) | claimed | first attempt | mean iterations | median µs | p99 µs | mean µs |");
+    println!(
+        "\n## hobby5 (5 joints on the tip path + gripper jaw), position + tool z axis, {targets} problems\n"
+    );
+    println!(
+        "| solver | success (verified) | claimed | first attempt | mean iterations | median µs | p99 µs | mean µs |"
+    );
     println!("|---|---|---|---|---|---|---|---|");
     println!(
         "| symdyn LM, Task::PositionAxis(z) | {:.2} % ({ok}) | {claimed} | {:.2} % | {:.1} | {:.2} | {:.1} | {:.2} |",
@@ -325,7 +329,9 @@ fn sweep<const N: usize, G: Kinematics<N>>(
         }
     }
     println!("\n## {robot}: default LM with null_space_gain β, {targets} problems (salt {salt})\n");
-    println!("| β | success | first attempt | mean iterations | mean restarts | median µs | p90 µs | p99 µs | mean µs |");
+    println!(
+        "| β | success | first attempt | mean iterations | mean restarts | median µs | p90 µs | p99 µs | mean µs |"
+    );
     println!("|---|---|---|---|---|---|---|---|---|");
     let n = problems.len() as f64;
     for (g, r) in gains.iter().zip(&rec) {
@@ -405,6 +411,16 @@ fn run_robot<const N: usize, G: Kinematics<N>>(
             lm_budget,
         ),
         symdyn_case(
+            "symdyn LM, β = 0 (no null-space pull)".into(),
+            "generated",
+            generated,
+            LevenbergMarquardt {
+                null_space_gain: 0.0,
+                ..lm
+            },
+            lm_budget,
+        ),
+        symdyn_case(
             "symdyn LM, no restarts".into(),
             "generated",
             generated,
@@ -435,12 +451,18 @@ fn run_robot<const N: usize, G: Kinematics<N>>(
         .map(|_| Vec::with_capacity(problems.len()))
         .collect();
     let wall = Instant::now();
-    for p in &problems {
-        for (case, rec) in cases.iter_mut().zip(records.iter_mut()) {
+    // The order is rotated by one case per problem: the solver that runs
+    // right after `k` (whose allocations evict the caches) pays for it, and
+    // without the rotation that was always the first case (it cost the
+    // Panda's default LM about 20 % of its median).
+    let nc = cases.len();
+    for (pi, p) in problems.iter().enumerate() {
+        for c in 0..nc {
+            let ci = (c + pi) % nc;
             let t0 = Instant::now();
-            let out = (case.solve)(black_box(p));
+            let out = (cases[ci].solve)(black_box(p));
             let ns = t0.elapsed().as_nanos() as f64;
-            rec.push(Record {
+            records[ci].push(Record {
                 ns,
                 out: black_box(out),
                 verdict: None,
@@ -1014,7 +1036,10 @@ fn main() {
         }
         ["sweep", robot, gains, ref rest @ ..] => {
             let gains: Vec<f64> = gains.split(',').map(|g| g.parse().expect("GAIN")).collect();
-            let n = rest.first().map(|t| t.parse().expect("TARGETS")).unwrap_or(10_000);
+            let n = rest
+                .first()
+                .map(|t| t.parse().expect("TARGETS"))
+                .unwrap_or(10_000);
             match robot {
                 "ur5e" => sweep(robot, 1, &Ur5e, &gains, n),
                 "panda" => sweep(robot, 2, &Panda, &gains, n),
@@ -1023,7 +1048,11 @@ fn main() {
             return;
         }
         ["tasks", ref rest @ ..] => {
-            tasks(rest.first().map(|t| t.parse().expect("TARGETS")).unwrap_or(2000));
+            tasks(
+                rest.first()
+                    .map(|t| t.parse().expect("TARGETS"))
+                    .unwrap_or(2000),
+            );
             return;
         }
         ["pinv"] => {

@@ -82,7 +82,14 @@ fn circle_errors_are_clear_and_non_zero() {
         ),
         // The 5-joint arm cannot reach it, nor any circle near it.
         (
-            vec!["circle", "--robot", "hobby5", "--task", "axis", "--no-plots"],
+            vec![
+                "circle",
+                "--robot",
+                "hobby5",
+                "--task",
+                "axis",
+                "--no-plots",
+            ],
             "hobby5 cannot draw this circle: the point (0.400, 0.100, 0.400) m at t = 0.000 s is out of reach",
         ),
         (
@@ -119,7 +126,10 @@ fn csv_rows(dir: &std::path::Path) -> Vec<Vec<f64>> {
 /// it can (null-space joint-limit avoidance on), tracked by computed torque
 /// to the UR5e's tolerance (< 1 mm at every sample) with every joint inside
 /// its limits by the reported margin.
-#[cfg_attr(debug_assertions, ignore = "release only: a 4 s closed-loop simulation")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: a 4 s closed-loop simulation"
+)]
 #[test]
 fn panda_draws_the_nearest_circle_inside_its_limits() {
     let dir = tempfile::tempdir().unwrap();
@@ -129,7 +139,11 @@ fn panda_draws_the_nearest_circle_inside_its_limits() {
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let note: Vec<&str> = stdout.lines().filter(|l| l.contains("note:")).collect();
     assert_eq!(note.len(), 1, "{stdout}");
     assert!(
@@ -161,36 +175,68 @@ fn panda_draws_the_nearest_circle_inside_its_limits() {
     assert_eq!(rows.len(), 4001);
     let mut closest = f64::INFINITY;
     for r in &rows {
-        let e = ((r[22] - r[25]).powi(2) + (r[23] - r[26]).powi(2) + (r[24] - r[27]).powi(2)).sqrt();
+        let e =
+            ((r[22] - r[25]).powi(2) + (r[23] - r[26]).powi(2) + (r[24] - r[27]).powi(2)).sqrt();
         assert!(e < 1e-3, "tracking error {e} at t = {}", r[0]);
         for (i, j) in model.joints.iter().enumerate() {
             closest = closest.min((r[1 + i] - j.lower).min(j.upper - r[1 + i]));
         }
     }
     // The CSV's q (printed to 6 significant digits or more) gives the margin.
-    assert!((closest - sim_margin).abs() < 1e-4, "{closest} vs {sim_margin}");
+    assert!(
+        (closest - sim_margin).abs() < 1e-4,
+        "{closest} vs {sim_margin}"
+    );
 }
 
 /// The 5-joint arm draws a circle on a table holding its tool axis (down)
 /// with `--task axis`, tracked to < 1 mm.
-#[cfg_attr(debug_assertions, ignore = "release only: a 4 s closed-loop simulation")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: a 4 s closed-loop simulation"
+)]
 #[test]
 fn hobby5_draws_with_the_tool_axis_held() {
     let dir = tempfile::tempdir().unwrap();
     let out = symdyn()
         .args([
-            "circle", "--robot", "hobby5", "--task", "axis", "--zyz", "0", "180", "0", "--plane",
-            "xy", "--center", "0.145", "0", "0.1", "--radius", "0.03", "--no-plots", "--out",
+            "circle",
+            "--robot",
+            "hobby5",
+            "--task",
+            "axis",
+            "--zyz",
+            "0",
+            "180",
+            "0",
+            "--plane",
+            "xy",
+            "--center",
+            "0.145",
+            "0",
+            "0.1",
+            "--radius",
+            "0.03",
+            "--no-plots",
+            "--out",
         ])
         .arg(dir.path())
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
-    assert!(stdout.contains("task: position + tool z axis (5 constraints)"), "{stdout}");
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("task: position + tool z axis (5 constraints)"),
+        "{stdout}"
+    );
     assert!(!stdout.contains("note:"), "{stdout}");
     for r in csv_rows(dir.path()) {
-        let e = ((r[19] - r[22]).powi(2) + (r[20] - r[23]).powi(2) + (r[21] - r[24]).powi(2)).sqrt();
+        let e =
+            ((r[19] - r[22]).powi(2) + (r[20] - r[23]).powi(2) + (r[21] - r[24]).powi(2)).sqrt();
         assert!(e < 1e-3, "tracking error {e} at t = {}", r[0]);
     }
 }

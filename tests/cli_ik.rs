@@ -238,8 +238,14 @@ fn tasks_and_masks_on_a_five_joint_arm() {
     for (args, needle) in [
         (&["--mask", "x,y,q"][..], "unknown component \"q\""),
         (&["--mask", "1,1,1"][..], "3 weights, not 6"),
-        (&["--mask", "0,0,0,0,0,0"][..], "no component has a positive weight"),
-        (&["--task", "axis", "--solver", "nr"][..], "need --solver lm"),
+        (
+            &["--mask", "0,0,0,0,0,0"][..],
+            "no component has a positive weight",
+        ),
+        (
+            &["--task", "axis", "--solver", "nr"][..],
+            "need --solver lm",
+        ),
     ] {
         let mut all = vec!["ik", "--robot", "hobby5", "--target", target];
         all.extend_from_slice(args);

@@ -63,7 +63,11 @@ pub const URDF_SOURCES: [(&str, &str, &str); 5] = [
         "awkward.urdf",
         include_str!("../robots/awkward.urdf"),
     ),
-    ("hobby5", "hobby5.urdf", include_str!("../robots/hobby5.urdf")),
+    (
+        "hobby5",
+        "hobby5.urdf",
+        include_str!("../robots/hobby5.urdf"),
+    ),
 ];
 
 /// The URDF text of the bundled robot `name`, with its file name.

@@ -21,11 +21,11 @@ use symdyn_runtime::control::{
     ComputedTorque, Controller, Gains, JointTarget, PdGravity, Pid, PidGains, Reference,
     ScaledGravity, WithPayload, predicted_steady_state_error,
 };
-use symdyn_runtime::simulate::{Integrator, Quantity, SimConfig, SimError, Simulator, State};
 use symdyn_runtime::ik::Task;
+use symdyn_runtime::simulate::{Integrator, Quantity, SimConfig, SimError, Simulator, State};
 use symdyn_runtime::trajectory::{
-    CartesianPath, Circle, NullSpace, PathOptions, Plane, jacobian_dot, min_norm_rates,
-    path_rates, pose_error, solve_path, tool_z_along_base_x,
+    CartesianPath, Circle, NullSpace, PathOptions, Plane, jacobian_dot, min_norm_rates, path_rates,
+    pose_error, solve_path, tool_z_along_base_x,
 };
 use symdyn_runtime::{Dynamics, JointVector, Kinematics};
 
@@ -945,11 +945,21 @@ fn path_rates_are_consistent_with_null_space_and_tasks() {
                 let qs = q + qd * s;
                 let (pose, j) = robot.fk_jacobian(&qs);
                 let n = null_at(t + s);
-                path_rates(&task, &qs, &pose, &j, &circle.sample(t + s), expect_null.then_some(&n))
-                    .unwrap()
+                path_rates(
+                    &task,
+                    &qs,
+                    &pose,
+                    &j,
+                    &circle.sample(t + s),
+                    expect_null.then_some(&n),
+                )
+                .unwrap()
             };
             let (qd, qdd) = field(0.0, &JointVector::zeros());
-            assert!((qd - path.qd[k]).amax() < 1e-12, "the path's q̇ is path_rates'");
+            assert!(
+                (qd - path.qd[k]).amax() < 1e-12,
+                "the path's q̇ is path_rates'"
+            );
             let h = 1e-6;
             let fd = (field(h, &qd).0 - field(-h, &qd).0) / (2.0 * h);
             assert!(
@@ -965,7 +975,10 @@ fn path_rates_are_consistent_with_null_space_and_tasks() {
             }
         }
         if expect_null {
-            assert!(null_part > 1e-4, "the null-space motion is there: {null_part:e}");
+            assert!(
+                null_part > 1e-4,
+                "the null-space motion is there: {null_part:e}"
+            );
         }
         // The sampled path against its q̇, at dt and dt/2, with IK tolerances
         // of 1e-13 (at 1e-10 the joint noise over 2·dt, ~1e-6 rad/s, hides the
@@ -989,16 +1002,36 @@ fn path_rates_are_consistent_with_null_space_and_tasks() {
         eprintln!("q̇ vs differences of q: {m1:.2e} (1 ms), {m2:.2e} (0.5 ms)");
         assert!(m1 < 1e-4 && m2 < 0.4 * m1, "{m1:e} {m2:e}");
     }
-    let ready = JointVector::<7>::from([0.0, -PI / 4.0, 0.0, -3.0 * PI / 4.0, 0.0, PI / 2.0, PI / 4.0]);
+    let ready = JointVector::<7>::from([
+        0.0,
+        -PI / 4.0,
+        0.0,
+        -3.0 * PI / 4.0,
+        0.0,
+        PI / 2.0,
+        PI / 4.0,
+    ]);
     // The nearest circle to the lecture's that the Panda can draw (`symdyn circle --robot panda`).
     let mut panda_circle = Circle::default_task(4.0);
     panda_circle.center = Vector3::new(0.35, -0.05, 0.5);
     check(&Panda, &panda_circle, ready, Task::Pose, true);
-    check(&Panda, &Circle::default_task(4.0), ready, Task::Position, true);
+    check(
+        &Panda,
+        &Circle::default_task(4.0),
+        ready,
+        Task::Position,
+        true,
+    );
     let down = symdyn_runtime::so3::zyz_to_matrix(0.0, PI, 0.0);
     let table = Circle::new(Vector3::new(0.145, 0.0, 0.1), 0.03, down, Plane::Xy, 4.0);
     let mid = JointVector::<6>::from([0.0, 0.0, 0.4, 0.0, 0.0, 0.45]);
-    check(&symdyn_generated::Hobby5, &table, mid, Task::PositionAxis(Vector3::z()), false);
+    check(
+        &symdyn_generated::Hobby5,
+        &table,
+        mid,
+        Task::PositionAxis(Vector3::z()),
+        false,
+    );
 }
 
 /// `min_norm_rates`' q̈ is the time derivative of `q̇ = J⁺(q) ẋ` along the motion,

@@ -13,7 +13,10 @@ use symdyn_runtime::ik::{IkError, IkSolver, LevenbergMarquardt, Task};
 use symdyn_runtime::{GenericRobot, JointVector, Kinematics, Model, RigidTransform};
 
 fn generic<const N: usize>(name: &str, tip: Option<&str>) -> GenericRobot<N> {
-    let path = format!("{}/../generated/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../generated/robots/{name}.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
     GenericRobot::new(Model::from_urdf_file(path).unwrap(), tip).unwrap()
 }
 
@@ -121,7 +124,9 @@ fn position_only_and_weighted_masks() {
             rotation: Matrix3::identity(),
             ..Panda.fk(&random_q(&Panda, &mut rng))
         };
-        let sol = lm.solve(&Panda, &target, &random_q(&Panda, &mut rng)).unwrap();
+        let sol = lm
+            .solve(&Panda, &target, &random_q(&Panda, &mut rng))
+            .unwrap();
         assert!(sol.converged && sol.orientation_error == 0.0);
         let pose = panda.fk(&sol.q);
         assert!((pose.translation - target.translation).norm() <= 1e-6);
@@ -130,14 +135,19 @@ fn position_only_and_weighted_masks() {
     assert!(free_rotation > 0.5, "the orientation was left free");
 
     let ur5e = generic::<6>("ur5e", None);
-    for weights in [[1.0, 1.0, 1.0, 1.0, 1.0, 0.0], [2.0, 2.0, 2.0, 0.5, 0.5, 0.0]] {
+    for weights in [
+        [1.0, 1.0, 1.0, 1.0, 1.0, 0.0],
+        [2.0, 2.0, 2.0, 0.5, 0.5, 0.0],
+    ] {
         let lm = LevenbergMarquardt {
             task: Task::Weighted(weights),
             ..LevenbergMarquardt::default()
         };
         for _ in 0..100 {
             let target = Ur5e.fk(&random_q(&Ur5e, &mut rng));
-            let sol = lm.solve(&Ur5e, &target, &random_q(&Ur5e, &mut rng)).unwrap();
+            let sol = lm
+                .solve(&Ur5e, &target, &random_q(&Ur5e, &mut rng))
+                .unwrap();
             assert!(sol.converged);
             let e = symdyn_runtime::ik::so3_error(&ur5e.fk(&sol.q), &target);
             assert!(e.fixed_rows::<3>(0).norm() <= 1e-6);
@@ -162,6 +172,9 @@ fn invalid_tasks_are_errors() {
             ..LevenbergMarquardt::default()
         };
         let err = lm.solve(&Ur5e, &target, &JointVector::zeros()).unwrap_err();
-        assert!(matches!(err, IkError::InvalidParameter { .. }), "{task:?}: {err}");
+        assert!(
+            matches!(err, IkError::InvalidParameter { .. }),
+            "{task:?}: {err}"
+        );
     }
 }

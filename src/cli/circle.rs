@@ -17,9 +17,9 @@ use std::time::{Duration, Instant};
 use clap::{Args, ValueEnum};
 use nalgebra::{Matrix3, Vector3};
 use symdyn::generated::{Hobby5, Panda, Ur5e};
-use symdyn::runtime::ik::{self, IkSolver};
 use symdyn::runtime::control::{Reference, ScaledGravity};
 use symdyn::runtime::identify::with_payload_at;
+use symdyn::runtime::ik::{self, IkSolver};
 use symdyn::runtime::simulate::{Sample, SimConfig, SimError, Simulator, State};
 use symdyn::runtime::trajectory::{
     CartesianPath, Circle, JointPath, PathError, PathOptions, Plane, solve_path,
@@ -412,7 +412,10 @@ where
         }
     });
     let p = target.position;
-    let at = format!("the point ({:.3}, {:.3}, {:.3}) m at t = {t:.3} s", p.x, p.y, p.z);
+    let at = format!(
+        "the point ({:.3}, {:.3}, {:.3}) m at t = {t:.3} s",
+        p.x, p.y, p.z
+    );
     match lm.solve(robot, &target.pose(), &mid) {
         Ok(sol) if sol.converged => format!(
             "no continuous IK path within the joint limits reaches {at} (a solution there \

@@ -26,7 +26,7 @@ mod data;
 
 #[derive(Args, Debug)]
 pub struct IdentifyArgs {
-    /// A bundled robot (ur5e, panda, planar2r, awkward).
+    /// A bundled robot (ur5e, panda, planar2r, awkward, hobby5).
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
     /// A URDF file instead.

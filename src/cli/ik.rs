@@ -127,9 +127,11 @@ impl IkArgs {
             check_out_file(out, "--out")?;
         }
         if self.task()? != Task::Pose && !matches!(self.solver, SolverKind::Lm) {
-            return Err("--task and --mask need --solver lm (the Newton-Raphson solvers \
+            return Err(
+                "--task and --mask need --solver lm (the Newton-Raphson solvers \
                         meet the full pose)"
-                .into());
+                    .into(),
+            );
         }
         Ok(())
     }

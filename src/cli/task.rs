@@ -87,9 +87,19 @@ pub fn describe(task: &Task) -> String {
                 .iter()
                 .zip(w)
                 .filter(|(_, w)| **w != 0.0)
-                .map(|(c, w)| if *w == 1.0 { c.to_string() } else { format!("{c}·{w}") })
+                .map(|(c, w)| {
+                    if *w == 1.0 {
+                        c.to_string()
+                    } else {
+                        format!("{c}·{w}")
+                    }
+                })
                 .collect();
-            format!("mask {} ({} constraints)", parts.join(","), task.constraints())
+            format!(
+                "mask {} ({} constraints)",
+                parts.join(","),
+                task.constraints()
+            )
         }
     }
 }

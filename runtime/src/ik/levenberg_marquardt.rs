@@ -84,8 +84,8 @@ pub struct LevenbergMarquardt {
     /// projection of `d_i = (mid_i − q_i)` (the pull to the middle of each
     /// bounded joint's range; 0 for unbounded ones), with `β` this value.
     /// It keeps iterates away from the limits, where attempts stall; it fades
-    /// with the error `‖e‖`, so the last steps stay Gauss-Newton. 0 turns it
-    /// off.
+    /// with the error `‖e‖` and is left out once `‖e‖ < 0.01`, so the last
+    /// steps stay Gauss-Newton. 0 turns it off.
     pub null_space_gain: f64,
 }
 
@@ -176,24 +176,25 @@ impl IkSolver for LevenbergMarquardt {
         let task = self.task;
         let mut iterations = 0usize;
 
-        let evaluate = |q: JointVector<N>, iterations: usize| -> Result<(Eval<N>, Jacobian<N>), IkError> {
-            let (pose, j) = robot.fk_jacobian(&q);
-            let t = task.error(&pose, &target, &j);
-            let cost = 0.5 * t.e.norm_squared();
-            if !(cost.is_finite() && j.iter().all(|x| x.is_finite())) {
-                return Err(IkError::NonFiniteKinematics {
-                    iteration: iterations,
-                });
-            }
-            let eval = Eval {
-                q,
-                j: t.j,
-                e: t.e,
-                cost,
-                errors: (t.position, t.orientation),
+        let evaluate =
+            |q: JointVector<N>, iterations: usize| -> Result<(Eval<N>, Jacobian<N>), IkError> {
+                let (pose, j) = robot.fk_jacobian(&q);
+                let t = task.error(&pose, &target, &j);
+                let cost = 0.5 * t.e.norm_squared();
+                if !(cost.is_finite() && j.iter().all(|x| x.is_finite())) {
+                    return Err(IkError::NonFiniteKinematics {
+                        iteration: iterations,
+                    });
+                }
+                let eval = Eval {
+                    q,
+                    j: t.j,
+                    e: t.e,
+                    cost,
+                    errors: (t.position, t.orientation),
+                };
+                Ok((eval, j))
             };
-            Ok((eval, j))
-        };
         let done = |ev: &Eval<N>| ev.errors.0 <= tol.position && ev.errors.1 <= tol.orientation;
 
         let mut rng = SplitMix64::new(self.seed);
@@ -227,7 +228,9 @@ impl IkSolver for LevenbergMarquardt {
                 }
                 let lambda = mu * (self.error_damping * cur.cost + self.min_damping);
                 iterations += 1;
-                let pull = if redundant {
+                // Near the target (‖e‖² < 1e-4) the pull is negligible and
+                // the last Gauss-Newton steps skip its cost.
+                let pull = if redundant && cur.cost > 0.5e-4 {
                     let g = self.null_space_gain * cur.e.norm();
                     Some(JointVector::<N>::from_fn(|i, _| {
                         if on_path[i] && mid[i].is_finite() {

@@ -188,7 +188,11 @@ impl Task {
                 let (b1, b2) = basis_across(&a);
                 let dp = target.translation - pose.translation;
                 let mut jt = *j;
-                let jw: Matrix3<f64> = Matrix3::from_rows(&[b1.transpose(), b2.transpose(), Vector3::zeros().transpose()]);
+                let jw: Matrix3<f64> = Matrix3::from_rows(&[
+                    b1.transpose(),
+                    b2.transpose(),
+                    Vector3::zeros().transpose(),
+                ]);
                 let rows = jw * j.fixed_rows::<3>(3);
                 jt.fixed_rows_mut::<3>(3).copy_from(&rows);
                 TaskError {
