@@ -987,11 +987,9 @@ where
             upper,
             progress: path.progress(t),
         });
-        if k == 0 {
-            if let Some(n) = &null {
-                q = best_start(robot, &warm, &target, q, n, &on_path)
-                    .map_err(|source| PathError::Ik { t, source })?;
-            }
+        if let (0, Some(n)) = (k, &null) {
+            q = best_start(robot, &warm, &target, q, n, &on_path)
+                .map_err(|source| PathError::Ik { t, source })?;
         }
         if let Some(prev) = out.q.last() {
             let step: JointVector<N> = q - prev;

@@ -544,10 +544,11 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
     let path_joints = results
         .iter()
         .find_map(|r| r.as_ref().ok().map(|s| s.path_joints));
-    if let (false, Some(n)) = (failed.is_empty(), path_joints) {
-        if let Some(hint) = task::too_few_joints_hint(&a.task()?, n) {
-            writeln!(err, "hint: {hint}")?;
-        }
+    let hint = path_joints
+        .filter(|_| !failed.is_empty())
+        .and_then(|n| a.task().ok().and_then(|t| task::too_few_joints_hint(&t, n)));
+    if let Some(hint) = hint {
+        writeln!(err, "hint: {hint}")?;
     }
     Ok(())
 }
