@@ -11,7 +11,10 @@
 //!   warm-started from the previous sample (via a second-order predictor), so
 //!   the joint path is continuous; joint velocities and accelerations from the
 //!   Cartesian velocity and acceleration: `q̇ = J⁺ ẋ` and its exact derivative
-//!   `q̈ = J⁺ (ẍ − J̇ q̇) + (I − J⁺J) J̇ᵀ (J Jᵀ)⁻¹ ẋ` ([`min_norm_rates`]).
+//!   `q̈ = J⁺ (ẍ − J̇ q̇) + (I − J⁺J) J̇ᵀ (J Jᵀ)⁻¹ ẋ` ([`min_norm_rates`]); on a
+//!   redundant tip path with null-space joint-limit avoidance
+//!   `q̇ = J⁺ẋ + (I − J⁺J) q̇₀` ([`NullSpace`]), and for task masks
+//!   ([`ik::Task`]), with their exact derivatives ([`path_rates`]).
 //! - [`JointPath`]: the result, usable as a controller
 //!   [`Reference`].
 //!
@@ -706,9 +709,10 @@ pub struct JointPath<const N: usize> {
     pub dt: f64,
     /// Joint positions.
     pub q: Vec<JointVector<N>>,
-    /// Joint velocities `J⁺ ẋ`.
+    /// Joint velocities ([`path_rates`]: `J⁺ ẋ`, plus the null-space term on a
+    /// redundant tip path).
     pub qd: Vec<JointVector<N>>,
-    /// Joint accelerations, the derivative of `J⁺ ẋ` ([`min_norm_rates`]).
+    /// Joint accelerations, the time derivative of `qd` ([`path_rates`]).
     pub qdd: Vec<JointVector<N>>,
     /// IK iterations per sample.
     pub iterations: Vec<usize>,
@@ -875,17 +879,22 @@ where
 /// every later sample from the prediction `q_{k−1} + q̇_{k−1} dt + ½ q̈_{k−1} dt²`
 /// with no restarts — a warm start one Taylor step ahead, so one
 /// Gauss-Newton step usually suffices and the solution stays on the branch
-/// the path started on. Velocities and accelerations are the minimum-norm
-/// `q̇ = J⁺ ẋ` and its exact derivative ([`min_norm_rates`]; not finite
-/// differences of `q`): for a 6-DoF arm away from singularities these are the
-/// derivatives of the unique IK path; for a redundant arm the predictor makes
-/// the path follow the minimum-norm velocity field (the IK corrections are
-/// row-space steps and add no null-space motion), so they are its derivatives
-/// too, to O(dt²).
+/// the path started on. Velocities and accelerations are [`path_rates`]
+/// under `opts.task` (not finite differences of `q`): for the full pose
+/// without a null space the minimum-norm `q̇ = J⁺ ẋ` and its exact derivative
+/// ([`min_norm_rates`]); on a tip path with more joints than the task has
+/// constraints and `opts.null_space_gain > 0`, `q̇ = J⁺ẋ + (I − J⁺J) q̇₀` with
+/// the joint-limit avoidance of [`NullSpace`], after the first sample has
+/// been moved along its self-motion to the nearest minimum of the joint-limit
+/// cost. For a 6-DoF arm away from singularities these are the derivatives
+/// of the unique IK path; for a redundant arm the predictor makes the path
+/// follow the velocity field (the IK corrections are row-space steps and add
+/// no null-space motion), so they are its derivatives too, to O(dt²).
 ///
 /// # Errors
-/// [`PathError`]: too few joints, IK refusing or not converging, a jump
-/// between samples, a singular Jacobian.
+/// [`PathError`]: fewer joints on the tip path than the task has
+/// constraints, IK refusing or not converging, a jump between samples, a
+/// singular Jacobian.
 #[cfg(feature = "alloc")]
 pub fn solve_path<const N: usize, R, P>(
     robot: &R,

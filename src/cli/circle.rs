@@ -1,7 +1,9 @@
 //! `symdyn circle`: the lecture's practice task 3 end to end.
 //!
 //! IK plans the circle (warm-started Levenberg-Marquardt at every 1 ms
-//! sample, `q̇ = J⁺ẋ`, `q̈ = J⁺(ẍ − J̇q̇)` for feed-forward), the generated
+//! sample, `q̇ = J⁺ẋ` plus null-space joint-limit avoidance on a redundant
+//! arm, and its exact derivative for feed-forward; a circle that cannot be
+//! drawn is replaced by the nearest that can, with the reason), the generated
 //! dynamics simulate the arm, the chosen controller tracks the joint path,
 //! and the run is summarised in a table, a CSV file and plots.
 //!
@@ -301,12 +303,13 @@ where
     let attempt = |circle: &Circle| -> Result<JointPath<N>, PathError> {
         solve_path(robot, circle, &seed, &opts)
     };
-    let failure = match attempt(&task.circle) {
+    let first = attempt(&task.circle);
+    let failure = match &first {
         Ok(path) => {
-            let (margin, joint, k) = limit_margin(&path, &lower, &upper);
+            let (margin, joint, k) = limit_margin(path, &lower, &upper);
             if margin >= MIN_MARGIN || a.exact {
                 return Ok(Plan {
-                    path,
+                    path: first.expect("matched Ok"),
                     time: started.elapsed(),
                 });
             }
@@ -327,28 +330,39 @@ where
             if a.exact || !reachability {
                 return Err(format!(
                     "IK along the circle failed for {name}: {e}\nhint: {}",
-                    path_hint(&e, a, &opts)
+                    path_hint(e, a, &opts)
                 )
                 .into());
             }
-            failure_reason(robot, &task.circle, &e, task.kind)
+            failure_reason(robot, &task.circle, e, task.kind)
         }
     };
-    match nearest_circle(&task.circle, &attempt, &lower, &upper) {
-        Some((circle, path, distance)) => {
-            task.circle = circle;
-            task.moved = Some((failure, distance));
+    if let Some((circle, path, distance)) = nearest_circle(&task.circle, &attempt, &lower, &upper)
+    {
+        task.circle = circle;
+        task.moved = Some((failure, distance));
+        return Ok(Plan {
+            path,
+            time: started.elapsed(),
+        });
+    }
+    let nothing_near = format!(
+        "no circle with the same radius, plane and orientation and its centre within \
+         {NEAREST_MAX} m of it can be drawn (keeping {MIN_MARGIN} rad from every joint limit)"
+    );
+    match first {
+        // Drawable, only close to a limit, and nothing nearby is better.
+        Ok(path) => {
+            eprintln!("warning: {name}: the circle {failure}, and {nothing_near}; drawing it");
             Ok(Plan {
                 path,
                 time: started.elapsed(),
             })
         }
-        None => Err(format!(
-            "{name} cannot draw this circle: {failure}; and no circle with the same radius, \
-             plane and orientation and its centre within {NEAREST_MAX} m of the requested one \
-             can be drawn (keeping {MIN_MARGIN} rad from every joint limit)\nhint: move it \
-             (--center/--radius/--zyz/--plane), or hold less of the pose (--task axis or \
-             --task position)"
+        Err(e) => Err(format!(
+            "IK along the circle failed for {name}: {e}; {name} cannot draw this circle: \
+             {failure}, and {nothing_near}\nhint: {}",
+            path_hint(&e, a, &opts)
         )
         .into()),
     }

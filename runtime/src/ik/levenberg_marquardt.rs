@@ -38,6 +38,12 @@ use symdyn_model::RigidTransform;
 /// active set). Plain clamping instead halves the first-attempt success on a
 /// Panda-like arm.
 ///
+/// [`Task`] selects what of the target is met (`e` and `J` are then the
+/// task's rows, see [`Task`]); joints off the base → tip path (zero Jacobian
+/// column) are not moved and keep their seed values in the restarts. On a
+/// redundant tip path (more joints than the task's constraints) each step also
+/// carries the null-space pull of [`null_space_gain`](Self::null_space_gain).
+///
 /// An attempt ends when both tolerances are met, after `max_iterations` trial
 /// steps, or when it stalls (`E` not 1 % below its last reference value for 3
 /// consecutive trial steps: a local minimum or a limit in the way). Then the

@@ -6,7 +6,8 @@
 //!   (task 2), Moore-Penrose or damped-least-squares `J⁺`.
 //! - [`LevenbergMarquardt`]: the fast, robust default ([`solve`] uses it):
 //!   adaptive damping, joint limits enforced inside the iteration, seeded
-//!   random restarts.
+//!   random restarts, a task mask ([`Task`]: pose, position, position + tool
+//!   axis, weights) and a null-space pull off the limits on redundant arms.
 //!
 //! Every solver takes a target pose (base → tip, [`RigidTransform`]) and a seed
 //! configuration and returns an [`IkSolution`]; not converging is reported in
