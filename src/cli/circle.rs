@@ -337,8 +337,7 @@ where
             failure_reason(robot, &task.circle, e, task.kind)
         }
     };
-    if let Some((circle, path, distance)) = nearest_circle(&task.circle, &attempt, &lower, &upper)
-    {
+    if let Some((circle, path, distance)) = nearest_circle(&task.circle, &attempt, &lower, &upper) {
         task.circle = circle;
         task.moved = Some((failure, distance));
         return Ok(Plan {
