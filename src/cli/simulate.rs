@@ -32,7 +32,7 @@ mod report;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// Bundled robot with generated dynamics: ur5e or panda.
+    /// Bundled robot with generated dynamics: ur5e, panda or hobby5.
     #[arg(long, default_value = "ur5e", conflicts_with = "urdf")]
     robot: String,
     /// A URDF file instead (6 or 7 moving joints; generic dynamics).
