@@ -10,6 +10,8 @@
 //! cargo bench -p symdyn-benches --bench ik -- --k 0.5:1000            # other k configurations (κ:num_max_try,…)
 //! cargo bench -p symdyn-benches --bench ik -- trace-k panda 17 [κ]  # k's iteration, replayed, on problem 17
 //! cargo bench -p symdyn-benches --bench ik -- probe-lm ur5e 5630      # symdyn LM variants on one problem
+//! cargo bench -p symdyn-benches --bench ik -- sweep panda 0,0.5 [N] # the default LM with other null-space gains
+//! cargo bench -p symdyn-benches --bench ik -- tasks [N]             # hobby5: position + tool-axis targets
 //! cargo bench -p symdyn-benches --bench ik -- pinv                  # cost of one J⁺e (MP and DLS)
 //! cargo bench -p symdyn-benches --bench ik -- criterion             # criterion means over 256 problems
 //! ```
@@ -36,8 +38,8 @@ use std::time::{Duration, Instant};
 
 use k::InverseKinematicsSolver;
 use nalgebra::DMatrix;
-use symdyn::generated::{Panda, Ur5e};
-use symdyn::runtime::ik::{IkSolver, LevenbergMarquardt, NewtonRaphson};
+use symdyn::generated::{Hobby5, Panda, Ur5e};
+use symdyn::runtime::ik::{IkSolver, LevenbergMarquardt, NewtonRaphson, Task};
 use symdyn::runtime::{GenericRobot, JointVector, Kinematics, Model};
 
 #[path = "support/ik.rs"]
@@ -228,6 +230,129 @@ fn instant_overhead_ns() -> f64 {
     median(&t)
 }
 
+/// The 5-joint `hobby5` arm (tip `tool`; its gripper jaw is off the tip
+/// path): position + tool z axis targets, FK of configurations uniform within
+/// the limits, seeds drawn the same way; the default LM with
+/// `Task::PositionAxis(z)`, timed per solve on the generated robot, verified
+/// with the generic FK (position within 1e-6 m, tool axis within 1e-6 rad,
+/// `q` inside the limits, the jaw left at its seed value).
+fn tasks(targets: usize) {
+    let model = Model::from_urdf_file(protocol::urdf_path("hobby5")).unwrap();
+    let (lower, upper) = (model.q_min(), model.q_max());
+    let generic = GenericRobot::<6>::new(model, Some("tool")).unwrap();
+    let problems = protocol::problems(&Hobby5, targets, 5);
+    let lm = LevenbergMarquardt {
+        task: Task::PositionAxis(nalgebra::Vector3::z()),
+        ..LevenbergMarquardt::default()
+    };
+    for p in problems.iter().take(WARM_UP) {
+        black_box(lm.solve(&Hobby5, &p.target, &p.seed).unwrap());
+    }
+    let mut t = Vec::with_capacity(problems.len());
+    let (mut ok, mut first, mut iters, mut claimed) = (0usize, 0usize, 0usize, 0usize);
+    for p in &problems {
+        let t0 = Instant::now();
+        let sol = lm.solve(&Hobby5, black_box(&p.target), &p.seed).unwrap();
+        t.push(t0.elapsed().as_nanos() as f64 * 1e-3);
+        iters += sol.iterations;
+        if !sol.converged {
+            continue;
+        }
+        claimed += 1;
+        let pose = generic.fk(&sol.q);
+        let dp = (pose.translation - p.target.translation).norm();
+        let (a, ad) = (pose.rotation.column(2), p.target.rotation.column(2));
+        let angle = a.cross(&ad).norm().atan2(a.dot(&ad));
+        let inside = (0..6).all(|i| lower[i] <= sol.q[i] && sol.q[i] <= upper[i]);
+        if dp <= TOL_POSITION && angle <= TOL_ORIENTATION && inside && sol.q[5] == p.seed[5] {
+            ok += 1;
+            first += usize::from(sol.restarts == 0);
+        }
+    }
+    t.sort_by(f64::total_cmp);
+    let n = problems.len() as f64;
+    println!(
+        "\n## hobby5 (5 joints on the tip path + gripper jaw), position + tool z axis, {targets} problems\n"
+    );
+    println!(
+        "| solver | success (verified) | claimed | first attempt | mean iterations | median µs | p99 µs | mean µs |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    println!(
+        "| symdyn LM, Task::PositionAxis(z) | {:.2} % ({ok}) | {claimed} | {:.2} % | {:.1} | {:.2} | {:.1} | {:.2} |",
+        100.0 * ok as f64 / n,
+        100.0 * first as f64 / n,
+        iters as f64 / n,
+        median(&t),
+        quantile(&t, 0.99),
+        t.iter().sum::<f64>() / n
+    );
+}
+
+/// The default LM with other null-space gains (`LevenbergMarquardt::null_space_gain`),
+/// on the protocol's problems: interleaved, timed per solve, verified with the
+/// generic FK (the generated robot solves), `q` inside the limits.
+fn sweep<const N: usize, G: Kinematics<N>>(
+    robot: &str,
+    salt: u64,
+    generated: &G,
+    gains: &[f64],
+    targets: usize,
+) {
+    let model = Model::from_urdf_file(protocol::urdf_path(robot)).unwrap();
+    let (lower, upper) = (model.q_min(), model.q_max());
+    let generic = GenericRobot::<N>::new(model, None).unwrap();
+    let problems = protocol::problems(generated, targets, salt);
+    let solvers: Vec<LevenbergMarquardt> = gains
+        .iter()
+        .map(|&g| LevenbergMarquardt {
+            null_space_gain: g,
+            ..LevenbergMarquardt::default()
+        })
+        .collect();
+    for s in &solvers {
+        for p in problems.iter().take(WARM_UP) {
+            black_box(s.solve(generated, &p.target, &p.seed).unwrap());
+        }
+    }
+    let mut rec: Vec<Vec<(f64, bool, usize, usize)>> = vec![Vec::new(); solvers.len()];
+    for p in &problems {
+        for (s, r) in solvers.iter().zip(rec.iter_mut()) {
+            let t0 = Instant::now();
+            let sol = s.solve(generated, black_box(&p.target), &p.seed).unwrap();
+            let ns = t0.elapsed().as_nanos() as f64;
+            let ok = sol.converged && {
+                let fk = generic.fk(&sol.q).to_homogeneous();
+                verify(&fk, &p.target_h, sol.q.as_slice(), &lower, &upper).ok
+            };
+            r.push((ns * 1e-3, ok, sol.iterations, sol.restarts));
+        }
+    }
+    println!("\n## {robot}: default LM with null_space_gain β, {targets} problems (salt {salt})\n");
+    println!(
+        "| β | success | first attempt | mean iterations | mean restarts | median µs | p90 µs | p99 µs | mean µs |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let n = problems.len() as f64;
+    for (g, r) in gains.iter().zip(&rec) {
+        let ok = r.iter().filter(|x| x.1).count();
+        let first = r.iter().filter(|x| x.1 && x.3 == 0).count();
+        let mut t: Vec<f64> = r.iter().map(|x| x.0).collect();
+        t.sort_by(f64::total_cmp);
+        println!(
+            "| {g} | {:.2} % ({ok}) | {:.2} % | {:.1} | {:.3} | {:.2} | {:.2} | {:.1} | {:.2} |",
+            100.0 * ok as f64 / n,
+            100.0 * first as f64 / n,
+            r.iter().map(|x| x.2).sum::<usize>() as f64 / n,
+            r.iter().map(|x| x.3).sum::<usize>() as f64 / n,
+            median(&t),
+            quantile(&t, 0.9),
+            quantile(&t, 0.99),
+            t.iter().sum::<f64>() / n,
+        );
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 fn run_robot<const N: usize, G: Kinematics<N>>(
     robot: &str,
@@ -286,6 +411,16 @@ fn run_robot<const N: usize, G: Kinematics<N>>(
             lm_budget,
         ),
         symdyn_case(
+            "symdyn LM, β = 0 (no null-space pull)".into(),
+            "generated",
+            generated,
+            LevenbergMarquardt {
+                null_space_gain: 0.0,
+                ..lm
+            },
+            lm_budget,
+        ),
+        symdyn_case(
             "symdyn LM, no restarts".into(),
             "generated",
             generated,
@@ -316,12 +451,18 @@ fn run_robot<const N: usize, G: Kinematics<N>>(
         .map(|_| Vec::with_capacity(problems.len()))
         .collect();
     let wall = Instant::now();
-    for p in &problems {
-        for (case, rec) in cases.iter_mut().zip(records.iter_mut()) {
+    // The order is rotated by one case per problem: the solver that runs
+    // right after `k` (whose allocations evict the caches) pays for it, and
+    // without the rotation that was always the first case (it cost the
+    // Panda's default LM about 20 % of its median).
+    let nc = cases.len();
+    for (pi, p) in problems.iter().enumerate() {
+        for c in 0..nc {
+            let ci = (c + pi) % nc;
             let t0 = Instant::now();
-            let out = (case.solve)(black_box(p));
+            let out = (cases[ci].solve)(black_box(p));
             let ns = t0.elapsed().as_nanos() as f64;
-            rec.push(Record {
+            records[ci].push(Record {
                 ns,
                 out: black_box(out),
                 verdict: None,
@@ -891,6 +1032,27 @@ fn main() {
                 "panda" => probe_lm(robot, 2, &Panda, index),
                 _ => panic!("unknown robot {robot}"),
             }
+            return;
+        }
+        ["sweep", robot, gains, ref rest @ ..] => {
+            let gains: Vec<f64> = gains.split(',').map(|g| g.parse().expect("GAIN")).collect();
+            let n = rest
+                .first()
+                .map(|t| t.parse().expect("TARGETS"))
+                .unwrap_or(10_000);
+            match robot {
+                "ur5e" => sweep(robot, 1, &Ur5e, &gains, n),
+                "panda" => sweep(robot, 2, &Panda, &gains, n),
+                _ => panic!("unknown robot {robot}"),
+            }
+            return;
+        }
+        ["tasks", ref rest @ ..] => {
+            tasks(
+                rest.first()
+                    .map(|t| t.parse().expect("TARGETS"))
+                    .unwrap_or(2000),
+            );
             return;
         }
         ["pinv"] => {

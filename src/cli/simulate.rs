@@ -32,7 +32,7 @@ mod report;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// Bundled robot with generated dynamics: ur5e or panda.
+    /// Bundled robot with generated dynamics: ur5e, panda or hobby5.
     #[arg(long, default_value = "ur5e", conflicts_with = "urdf")]
     robot: String,
     /// A URDF file instead (6 or 7 moving joints; generic dynamics).
@@ -95,6 +95,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     match select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())? {
         Selected::Ur5e(i) => run_robot(&Ur5e, &i, Some(UR5E_HOLD), &a),
         Selected::Panda(i) => run_robot(&Panda, &i, Some(PANDA_HOLD), &a),
+        Selected::Hobby5(i) => run_robot(&symdyn::generated::Hobby5, &i, None, &a),
         Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, None, &a),
         Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, None, &a),
     }
