@@ -12,10 +12,11 @@ const ROBOTS: &[(&str, &[&str])] = &[
 
 fn main() {
     for (name, tips) in ROBOTS {
-        // With the derivatives: the runtime's `linearize` (iLQR, MPC) runs on them.
+        // The arms with the derivatives: the runtime's `linearize` (iLQR, MPC)
+        // runs on them. (awkward's would double its module, to 48 k lines.)
         let mut builder = symdyn_codegen::Builder::new(format!("robots/{name}.urdf"))
             .module_name(name)
-            .derivatives(true);
+            .derivatives(matches!(*name, "planar2r" | "ur5e" | "panda"));
         for tip in *tips {
             builder = builder.tip(tip);
         }

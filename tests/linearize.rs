@@ -1,8 +1,8 @@
 //! `linearize`: the Jacobians `A = ∂x'/∂x`, `B = ∂x'/∂τ` of one simulator
 //! step, against central differences of `Simulator::step` itself, for RK4
 //! and semi-implicit Euler, with and without damping, on the generated
-//! bundled robots (their generated `forward_dynamics_derivatives`) and the
-//! generic runtime on random trees; and the generated forward-dynamics
+//! bundled arms (their generated `forward_dynamics_derivatives`) and the
+//! generic runtime on the awkward tree and random trees; and the generated forward-dynamics
 //! derivatives against the generic runtime's.
 //!
 //! Tolerance: a central difference with step `h = 1e-6` errs by about
@@ -15,7 +15,7 @@
 mod common;
 
 use common::{random_q, random_vec, rng};
-use symdyn::generated::{Awkward, Panda, Planar2r, Ur5e};
+use symdyn::generated::{Panda, Planar2r, Ur5e};
 use symdyn::runtime::linearize::{DynamicsDerivatives, StepJacobians};
 use symdyn::runtime::simulate::{Integrator, SimConfig, Simulator, State};
 use symdyn::runtime::testing::{RandomRobotSpec, random_model};
@@ -105,7 +105,14 @@ fn step_jacobians_of_the_generated_bundled_robots() {
     check("planar2r", &Planar2r, 1);
     check("ur5e", &Ur5e, 2);
     check("panda", &Panda, 3);
-    check("awkward", &Awkward, 4);
+    // The awkward tree (prismatic joints, two branches) is generated without
+    // derivatives; its generic dynamics stand in.
+    let awkward = Model::from_urdf_file(common::urdf("awkward")).unwrap();
+    check(
+        "awkward (generic)",
+        &GenericRobot::<8>::new(awkward, Some("tip_left")).unwrap(),
+        4,
+    );
 }
 
 #[test]

@@ -7,8 +7,9 @@
 //! implementing the runtime's [`Kinematics`](symdyn_runtime::Kinematics),
 //! [`Dynamics`](symdyn_runtime::Dynamics) and
 //! [`DynamicsDerivatives`](symdyn_runtime::linearize::DynamicsDerivatives)
-//! traits: the modules are generated with the derivatives
-//! (`Builder::derivatives(true)`).
+//! traits (`planar2r`, `ur5e` and `panda` are generated with the
+//! derivatives, `Builder::derivatives(true)`, for `linearize` and iLQR; the
+//! test robots `awkward` and `hobby5` without, to keep the build short).
 //!
 //! ```
 //! use symdyn_generated::{ur5e, Ur5e};
@@ -20,7 +21,7 @@
 //! ```
 
 macro_rules! bundled {
-    ($($(#[$doc:meta])* $module:ident => $robot:ident, $file:literal;)*) => {$(
+    ($($(#[$doc:meta])* $module:ident => $robot:ident, $file:literal $(, $derivatives:ident)?;)*) => {$(
         $(#[$doc])*
         pub mod $module {
             include!(concat!(env!("OUT_DIR"), "/", $file));
@@ -29,17 +30,20 @@ macro_rules! bundled {
             $(#[$doc])*
             pub struct $robot => $module
         );
-        symdyn_runtime::impl_generated_derivatives!($robot => $module);
+        $(bundled!(@$derivatives $robot => $module);)?
     )*};
+    (@derivatives $robot:ident => $module:ident) => {
+        symdyn_runtime::impl_generated_derivatives!($robot => $module);
+    };
 }
 
 bundled! {
     /// The lecture's planar 2R arm (L1 = 1.0 m, L2 = 0.8 m).
-    planar2r => Planar2r, "planar2r.rs";
+    planar2r => Planar2r, "planar2r.rs", derivatives;
     /// A 6-DoF Universal Robots UR5e-class arm.
-    ur5e => Ur5e, "ur5e.rs";
+    ur5e => Ur5e, "ur5e.rs", derivatives;
     /// A 7-DoF Franka Emika Panda-class arm.
-    panda => Panda, "panda.rs";
+    panda => Panda, "panda.rs", derivatives;
     /// symdyn's awkward test robot: a tree with two tips, prismatic and fixed joints.
     awkward => Awkward, "awkward.rs";
     /// A 5-joint hobby-style desktop arm with a gripper jaw (plausible parameters, tip `tool`).

@@ -14,7 +14,7 @@ use symdyn::generated::{Panda, Ur5e};
 use symdyn::runtime::ilqr::{Ilqr, IlqrProblem, IlqrReport};
 use symdyn::runtime::linearize::DynamicsDerivatives;
 use symdyn::runtime::simulate::{SimConfig, Simulator, State};
-use symdyn::runtime::{JointVector, Kinematics};
+use symdyn::runtime::{GenericRobot, JointVector, Kinematics};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_count};
@@ -23,7 +23,8 @@ use super::robot::{RobotInfo, Selected, joint_vector, select};
 
 #[derive(Args, Debug)]
 pub struct IlqrArgs {
-    /// Bundled robot with generated dynamics and derivatives: ur5e or panda.
+    /// Bundled robot: ur5e or panda (generated dynamics and derivatives), or
+    /// hobby5 (generic dynamics).
     #[arg(long, default_value = "ur5e", conflicts_with = "urdf")]
     robot: String,
     /// A URDF file instead (6 or 7 moving joints; generic dynamics and
@@ -65,6 +66,11 @@ pub fn run(a: IlqrArgs) -> Result<(), CliError> {
     match select(&a.robot, a.urdf.as_deref(), None)? {
         Selected::Ur5e(i) => run_robot(&Ur5e, &i, &a),
         Selected::Panda(i) => run_robot(&Panda, &i, &a),
+        // Generated without derivatives (a test robot): its generic dynamics.
+        Selected::Hobby5(i) => {
+            let generic = GenericRobot::<6>::new(i.model.clone(), Some(&i.tip))?;
+            run_robot(&generic, &i, &a)
+        }
         Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, &a),
         Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, &a),
     }
