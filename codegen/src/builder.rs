@@ -175,6 +175,14 @@ impl Builder {
         self
     }
 
+    /// Also emit a `batch` submodule: every function over `lanes`
+    /// configurations at once, in structure-of-arrays form (2, 4 or 8; see
+    /// [`crate::batch`]). Default: none.
+    pub fn lanes(mut self, lanes: usize) -> Self {
+        self.options.lanes = Some(lanes);
+        self
+    }
+
     /// Largest emitted function body before it is split into parts.
     pub fn max_statements(mut self, n: usize) -> Self {
         self.options.max_statements = n;
@@ -205,6 +213,14 @@ impl Builder {
     /// where the command line would say `--tip LINK`), or a setting out of
     /// range (`max_statements(0)`).
     pub fn generate_source(&self) -> Result<Generated, BuildError> {
+        if let Some(l) = self.options.lanes
+            && !crate::batch::LANES.contains(&l)
+        {
+            return Err(BuildError::InvalidSetting(
+                "lanes",
+                format!("{l}: a batched module has 2, 4 or 8 lanes"),
+            ));
+        }
         if self.options.max_statements == 0 {
             return Err(BuildError::InvalidSetting(
                 "max_statements",

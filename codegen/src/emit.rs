@@ -150,6 +150,15 @@ mod ast {
             expr: Box::new(e),
         })
     }
+    /// `f(arg)`.
+    pub fn call(f: Ident, arg: Expr) -> Expr {
+        Expr::Call(syn::ExprCall {
+            attrs: vec![],
+            func: Box::new(path(f)),
+            paren_token: Default::default(),
+            args: core::iter::once(arg).collect(),
+        })
+    }
     pub fn paren(e: Expr) -> Expr {
         Expr::Paren(syn::ExprParen {
             attrs: vec![],
@@ -218,6 +227,9 @@ mod ast {
 
 struct Ctx<'g> {
     g: &'g Graph,
+    /// Lanes of a batched function (see [`crate::batch`]): inputs are rows of
+    /// lanes, wrapped in the lane type `V`.
+    lanes: Option<usize>,
     places: HashMap<Id, Place>,
     no_std: bool,
     split: bool,
@@ -243,16 +255,20 @@ impl TrigSlots {
     fn len(&self) -> usize {
         self.nq + self.scaled.len()
     }
-    /// The angle of slot `k` as emitted: `q[k]`, or `q[i] * scale`.
-    fn angle_tokens(&self, k: usize) -> TokenStream {
+    /// The angle of slot `k` as emitted: `q[k]`, or `q[i] * scale`
+    /// (`V(q[k])` in a batched function).
+    fn angle_tokens(&self, k: usize, batched: bool) -> TokenStream {
+        let input = |i: usize| {
+            let il = Literal::usize_unsuffixed(i);
+            if batched { quote!(V(q[#il])) } else { quote!(q[#il]) }
+        };
         if k < self.nq {
-            let kl = Literal::usize_unsuffixed(k);
-            quote!(q[#kl])
+            input(k)
         } else {
             let a = self.scaled[k - self.nq];
-            let il = Literal::usize_unsuffixed(a.input.index as usize);
+            let q = input(a.input.index as usize);
             let scale = f64_lit(a.scale());
-            quote!((q[#il] * #scale))
+            quote!((#q * #scale))
         }
     }
     /// The names of slot `k`'s locals: `s3`/`c3`, or `sm0`/`cm0` for scaled angles.
@@ -278,7 +294,14 @@ impl Ctx<'_> {
                     ast::float(x)
                 }
             }
-            Node::Input(i) => ast::index(ast::path(Arg::from_id(i.arg).ident()), i.index as usize),
+            Node::Input(i) => {
+                let x = ast::index(ast::path(Arg::from_id(i.arg).ident()), i.index as usize);
+                if self.lanes.is_some() {
+                    ast::call(format_ident!("V"), x)
+                } else {
+                    x
+                }
+            }
             Node::Sin(i) | Node::Cos(i) => self.trig(self.g.node(id), i),
             Node::Neg(x) => ast::neg(self.operand(x, chunk_local)),
             _ => {
@@ -290,6 +313,23 @@ impl Ctx<'_> {
                     Place::Slot(k) => ast::index(ast::path(format_ident!("w")), *k),
                 }
             }
+        }
+    }
+
+    /// An element of the result: the operand, or in a batched function its
+    /// lanes (`t3.0`, `[0.5; LANES]` for a constant).
+    fn output(&self, id: Id, chunk_local: &HashMap<Id, Ident>) -> syn::Expr {
+        if self.lanes.is_none() {
+            return self.operand(id, chunk_local);
+        }
+        match self.g.node(id) {
+            Node::Const(b) => {
+                let x = f64_lit(f64::from_bits(b));
+                syn::parse_quote!([#x; LANES])
+            }
+            Node::Input(i) => ast::index(ast::path(Arg::from_id(i.arg).ident()), i.index as usize),
+            Node::Neg(_) => ast::field(ast::paren(self.operand(id, chunk_local)), 0),
+            _ => ast::field(self.operand(id, chunk_local), 0),
         }
     }
 
@@ -382,6 +422,44 @@ pub fn emit_function(
     sizes: &Sizes,
     opts: &EmitOptions,
 ) -> (Vec<syn::Item>, FnStats) {
+    emit(g, spec, sizes, opts, None)
+}
+
+/// Emits `spec` in structure-of-arrays form over `lanes` lanes, for a
+/// module's `batch` submodule ([`crate::batch`]): every `f64` of an argument
+/// or result becomes `[f64; LANES]`, every temporary the lane type `V`, and
+/// the statements are the scalar function's, so lane `k` of the result is
+/// the scalar result of lane `k`'s inputs, bit for bit.
+pub fn emit_batched_function(
+    g: &Graph,
+    spec: &FnSpec,
+    sizes: &Sizes,
+    opts: &EmitOptions,
+    lanes: usize,
+) -> (Vec<syn::Item>, FnStats) {
+    // `V` has `sqrt`, `sin_cos`, `sin`, `cos` methods that call `libm` in a
+    // no_std module: the statements use method syntax either way.
+    let opts = EmitOptions {
+        no_std: false,
+        ..*opts
+    };
+    emit(g, spec, sizes, &opts, Some(lanes))
+}
+
+fn emit(
+    g: &Graph,
+    spec: &FnSpec,
+    sizes: &Sizes,
+    opts: &EmitOptions,
+    lanes: Option<usize>,
+) -> (Vec<syn::Item>, FnStats) {
+    let batched = lanes.is_some();
+    // Element type of argument and result arrays.
+    let elem = if batched {
+        quote!([f64; LANES])
+    } else {
+        quote!(f64)
+    };
     let live = g.live(&spec.outputs);
     let ops = g.op_count(&spec.outputs);
     let stmts: Vec<Id> = (0..g.len())
@@ -437,11 +515,11 @@ pub fn emit_function(
                 format_ident!("_{}", a.name())
             };
             let len = a.len().tokens();
-            quote!(#n: &[f64; #len])
+            quote!(#n: &[#elem; #len])
         })
         .collect();
     let array_ty = |shape: &[Dim]| {
-        shape.iter().rev().fold(quote!(f64), |inner, d| {
+        shape.iter().rev().fold(elem.clone(), |inner, d| {
             let d = d.tokens();
             quote!([#inner; #d])
         })
@@ -463,6 +541,7 @@ pub fn emit_function(
     let split = stmts.len() > opts.max_statements;
     let mut ctx = Ctx {
         g,
+        lanes,
         places: HashMap::new(),
         no_std: opts.no_std,
         split,
@@ -482,7 +561,7 @@ pub fn emit_function(
         let mut body = Vec::new();
         for (k, used) in trig_used.iter().enumerate() {
             let (s, c) = ctx.slots.names(k);
-            let x = ctx.slots.angle_tokens(k);
+            let x = ctx.slots.angle_tokens(k, batched);
             body.push(match (used, opts.no_std) {
                 _ if opts.fast_trig && used == &[true, true] => {
                     let call = sin_cos(x);
@@ -518,7 +597,7 @@ pub fn emit_function(
                 .push(ast::let_(t.clone(), ctx.rhs(id, &empty)));
             ctx.places.insert(id, Place::Temp(t));
         }
-        let result = nest_all(&sizes, &spec.outputs, &|id| ctx.operand(id, &empty));
+        let result = nest_all(&sizes, &spec.outputs, &|id| ctx.output(id, &empty));
         item.block.stmts.push(syn::Stmt::Expr(result, None));
         let stats = FnStats {
             name: spec.name.clone(),
@@ -573,7 +652,7 @@ pub fn emit_function(
         .map(|&a| {
             let n = a.ident();
             let len = a.len().tokens();
-            quote!(#n: &[f64; #len])
+            quote!(#n: &[#elem; #len])
         })
         .collect();
     let call_args: Vec<Ident> = spec.args.iter().map(|&a| a.ident()).collect();
@@ -586,6 +665,17 @@ pub fn emit_function(
         }
     };
     let n_slots_l = Literal::usize_unsuffixed(n_slots);
+    // Types of the trig slots and the scratch array, and the values of unused slots.
+    let (lane_ty, zero, one) = if batched {
+        (quote!(V), quote!(V([0.0; LANES])), quote!(V([1.0; LANES])))
+    } else {
+        (quote!(f64), quote!(0.0f64), quote!(1.0))
+    };
+    let sc_ty = if batched {
+        quote!((V, V))
+    } else {
+        quote!((f64, f64))
+    };
     let mut parts = Vec::new();
     let mut calls = Vec::new();
     for c in 0..n_chunks {
@@ -594,7 +684,7 @@ pub fn emit_function(
         let mut item: syn::ItemFn = syn::parse_quote! {
             #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery, unused_parens)]
             #[inline(never)]
-            fn #part(#(#all_args,)* sc: &[(f64, f64); #nq_len], w: &mut [f64; #n_slots_l]) {}
+            fn #part(#(#all_args,)* sc: &[#sc_ty; #nq_len], w: &mut [#lane_ty; #n_slots_l]) {}
         };
         for (n, &id) in stmts.iter().enumerate().skip(c * limit).take(limit) {
             let t = format_ident!("t{}", n);
@@ -615,21 +705,25 @@ pub fn emit_function(
     let sc_items: Vec<TokenStream> = (0..n_slots_trig)
         .map(|k| {
             if trig_used[k] != [false, false] {
-                sin_cos(ctx.slots.angle_tokens(k))
+                sin_cos(ctx.slots.angle_tokens(k, batched))
             } else {
-                quote!((0.0, 1.0))
+                if batched {
+                    quote!((#zero, #one))
+                } else {
+                    quote!((0.0, 1.0))
+                }
             }
         })
         .collect();
     let empty = HashMap::new();
-    let result = nest_all(&sizes, &spec.outputs, &|id| ctx.operand(id, &empty));
+    let result = nest_all(&sizes, &spec.outputs, &|id| ctx.output(id, &empty));
     let mut outer: syn::ItemFn = syn::parse_quote! {
         #(#doc)*
         #lints
         #[allow(unused_variables)]
         pub fn #name(#(#all_args),*) -> #ret_ty {
-            let sc: [(f64, f64); #nq_len] = [#(#sc_items),*];
-            let mut w = [0.0f64; #n_slots_l];
+            let sc: [#sc_ty; #nq_len] = [#(#sc_items),*];
+            let mut w = [#zero; #n_slots_l];
             #(#calls)*
         }
     };

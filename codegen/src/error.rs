@@ -22,6 +22,8 @@ pub enum GenerateErrorKind {
     /// A joint moves no mass and no inertia about its axis, so the mass
     /// matrix is singular and forward dynamics cannot be generated.
     SingularMassMatrix,
+    /// An option out of range ([`Options::lanes`](crate::Options::lanes) not 2, 4 or 8).
+    InvalidOption,
     /// A bug in the generator (the emitted module does not parse).
     Internal,
 }

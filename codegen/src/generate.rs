@@ -64,6 +64,10 @@ pub struct Options {
     /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
     /// generating from the values as given.
     pub strict: bool,
+    /// Also emit a `batch` submodule with every function over this many
+    /// configurations at once, in structure-of-arrays form (2, 4 or 8; see
+    /// [`crate::batch`]). `None` (the default) emits none.
+    pub lanes: Option<usize>,
 }
 
 /// How `coriolis_matrix` is built; both give the Christoffel-consistent `C`.
@@ -93,6 +97,7 @@ impl Default for Options {
             strict: false,
             parameters: false,
             derivatives: false,
+            lanes: None,
         }
     }
 }
@@ -283,6 +288,16 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
             ),
         ));
     }
+    if let Some(l) = opts.lanes
+        && !crate::batch::LANES.contains(&l)
+    {
+        return Err(GenerateError::new(
+            &model.source,
+            "option lanes",
+            GenerateErrorKind::InvalidOption,
+            format!("{l} lanes: a batched module has 2, 4 or 8 lanes (8 fill an AVX-512 register, 4 an AVX2 one)"),
+        ));
+    }
     if !opts.gravity.iter().all(|x| x.is_finite()) {
         return Err(GenerateError::new(
             &model.source,
@@ -466,6 +481,7 @@ pub fn generate_with(
     }
     let mut items = Vec::new();
     let mut stats = Vec::new();
+    let mut batched = Vec::new();
     for mut spec in specs {
         let ops = sm.g.op_count(&spec.outputs);
         spec.doc.push(format!(
@@ -475,6 +491,27 @@ pub fn generate_with(
         let (fn_items, s) = emit_function(&sm.g, &spec, &sizes, &emit_opts);
         items.extend(fn_items);
         stats.push(s);
+        if let Some(lanes) = opts.lanes {
+            spec.doc = vec![
+                format!(
+                    " [`super::{}`] of `LANES` configurations: lane `k` of the result is the",
+                    spec.name
+                ),
+                " scalar function of lane `k` of the arguments, bit for bit.".to_string(),
+            ];
+            let (fn_items, _) =
+                crate::emit::emit_batched_function(&sm.g, &spec, &sizes, &emit_opts, lanes);
+            batched.extend(fn_items);
+        }
+    }
+    if let Some(lanes) = opts.lanes {
+        let module = crate::batch::BatchModule {
+            lanes,
+            no_std: opts.no_std,
+            fast_trig: opts.fast_trig,
+            sqrt: stats.iter().any(|s| s.ops.sqrt > 0),
+        };
+        items.push(module.item(batched));
     }
 
     let mut constants = constants(
@@ -667,6 +704,11 @@ fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
         opts.fast_trig,
         opts.max_statements
     ));
+    if let Some(l) = opts.lanes {
+        h.push_str(&format!(
+            "// Batched: module `batch`, {l} lanes (structure of arrays)\n"
+        ));
+    }
     if opts.coriolis != CoriolisForm::Christoffel {
         h.push_str(&format!("// Coriolis matrix: {:?} form\n", opts.coriolis));
     }

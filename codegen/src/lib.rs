@@ -36,6 +36,7 @@
 // Index loops mirror the formulas (Γ_ijk, M_ij); iterator rewrites would obscure them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod batch;
 pub mod builder;
 pub mod christoffel;
 pub mod crba;
@@ -47,6 +48,7 @@ pub mod forward_dynamics;
 pub mod functions;
 pub mod generate;
 pub mod joint;
+mod lanes;
 pub mod kinematics;
 pub mod params;
 pub mod rnea;

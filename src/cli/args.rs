@@ -126,3 +126,14 @@ pub fn parse_at_least_one(s: &str) -> Result<usize, String> {
         Err(e) => Err(format!("{e}")),
     }
 }
+
+/// `--lanes L`: 2, 4 or 8 configurations per batched call.
+pub fn parse_lanes(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(n) if symdyn::codegen::batch::LANES.contains(&n) => Ok(n),
+        Ok(n) => Err(format!(
+            "{n} lanes: a batched module has 2, 4 or 8 (8 fill an AVX-512 register, 4 an AVX2 one)"
+        )),
+        Err(e) => Err(format!("{e}")),
+    }
+}

@@ -55,6 +55,10 @@ pub struct GenerateArgs {
     #[arg(long, default_value_t = Options::default().max_statements,
           value_parser = super::args::parse_at_least_one)]
     max_statements: usize,
+    /// Also emit a `batch` submodule with every function over L
+    /// configurations at once, structure of arrays (L = 2, 4 or 8).
+    #[arg(long, value_name = "L", value_parser = super::args::parse_lanes)]
+    lanes: Option<usize>,
     /// Output file (default: stdout). Written atomically.
     #[arg(short, long)]
     output: Option<PathBuf>,
@@ -75,6 +79,7 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
         strict: a.strict,
         parameters: a.parameters,
         derivatives: a.derivatives,
+        lanes: a.lanes,
         ..Options::default()
     };
     if let Some(g) = a.gravity {

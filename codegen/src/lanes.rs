@@ -1,0 +1,292 @@
+//! The lane type and the lane-wise `sincos` that a module's `batch`
+//! submodule carries (see [`crate::batch`]); compiled here too, with four
+//! lanes, so that they are tested.
+//!
+//! Every operation is a loop over the lanes doing, lane by lane, exactly the
+//! `f64` operation the scalar code does: LLVM turns the loops into packed
+//! instructions, and lane `k` is bit-identical to the scalar function of
+//! lane `k`'s inputs. A SIMD crate would do the same arithmetic but make
+//! generated modules depend on it; BENCHMARKS.md ("Batched evaluation") has
+//! the measurement that picked plain arrays.
+
+#![allow(clippy::all, clippy::pedantic, clippy::nursery, dead_code)]
+
+/// Lanes of the template as compiled in this crate.
+const LANES: usize = 4;
+
+impl V {
+    fn sqrt(self) -> V {
+        self.map(f64::sqrt)
+    }
+}
+
+/// One `f64` per lane: the value of a temporary for `LANES` configurations.
+#[derive(Clone, Copy)]
+struct V([f64; LANES]);
+
+impl V {
+    /// `f` of every lane.
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = f(self.0[k]);
+        }
+        V(r)
+    }
+}
+
+// `V op V`, `V op f64` and `f64 op V`: the emitted statements read as the
+// scalar ones, with constants as `f64` literals.
+impl core::ops::Add for V {
+    type Output = V;
+    #[inline(always)]
+    fn add(self, b: V) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] + b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Add<f64> for V {
+    type Output = V;
+    #[inline(always)]
+    fn add(self, b: f64) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] + b;
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Add<V> for f64 {
+    type Output = V;
+    #[inline(always)]
+    fn add(self, b: V) -> V {
+        let mut r = b.0;
+        for k in 0..LANES {
+            r[k] = self + b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Sub for V {
+    type Output = V;
+    #[inline(always)]
+    fn sub(self, b: V) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] - b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Sub<f64> for V {
+    type Output = V;
+    #[inline(always)]
+    fn sub(self, b: f64) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] - b;
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Sub<V> for f64 {
+    type Output = V;
+    #[inline(always)]
+    fn sub(self, b: V) -> V {
+        let mut r = b.0;
+        for k in 0..LANES {
+            r[k] = self - b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Mul for V {
+    type Output = V;
+    #[inline(always)]
+    fn mul(self, b: V) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] * b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Mul<f64> for V {
+    type Output = V;
+    #[inline(always)]
+    fn mul(self, b: f64) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] * b;
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Mul<V> for f64 {
+    type Output = V;
+    #[inline(always)]
+    fn mul(self, b: V) -> V {
+        let mut r = b.0;
+        for k in 0..LANES {
+            r[k] = self * b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Div for V {
+    type Output = V;
+    #[inline(always)]
+    fn div(self, b: V) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] / b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Div<f64> for V {
+    type Output = V;
+    #[inline(always)]
+    fn div(self, b: f64) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = self.0[k] / b;
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Div<V> for f64 {
+    type Output = V;
+    #[inline(always)]
+    fn div(self, b: V) -> V {
+        let mut r = b.0;
+        for k in 0..LANES {
+            r[k] = self / b.0[k];
+        }
+        V(r)
+    }
+}
+
+impl core::ops::Neg for V {
+    type Output = V;
+    #[inline(always)]
+    fn neg(self) -> V {
+        let mut r = self.0;
+        for k in 0..LANES {
+            r[k] = -self.0[k];
+        }
+        V(r)
+    }
+}
+
+/// `(sin x, cos x)` of every lane: the module's scalar `sincos`, operation
+/// for operation (so bit-identical to it), with the quadrant chosen by bit
+/// masks instead of an indexed load, so that the lanes stay in registers.
+#[inline(always)]
+fn sincos(x: V) -> (V, V) {
+    const TWO_OVER_PI: f64 = 6.36619772367581382433e-01;
+    const PIO2_1: f64 = 1.57079632673412561417e+00;
+    const PIO2_1T: f64 = 6.07710050650619224932e-11;
+    const ROUND: f64 = 6755399441055744.0;
+    let mut sin = x.0;
+    let mut cos = x.0;
+    for i in 0..LANES {
+        let x = x.0[i];
+        // ROUND + k is exact for |k| < 2⁵¹, so its low mantissa bits are k mod 4.
+        let kr = x * TWO_OVER_PI + ROUND;
+        let k = kr - ROUND;
+        let y = (x - k * PIO2_1) - k * PIO2_1T;
+        let z = y * y;
+        let s = y + y
+            * z
+            * (-1.66666666666666324348e-01
+                + z * (8.33333333332248946124e-03
+                    + z * (-1.98412698298579493134e-04
+                        + z * (2.75573137070700676789e-06
+                            + z * (-2.50507602534068634195e-08
+                                + z * 1.58969099521155010221e-10)))));
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        let c = w
+            + (((1.0 - w) - hz)
+                + z * z
+                    * (4.16666666666666019037e-02
+                        + z * (-1.38888888888741095749e-03
+                            + z * (2.48015872894767294178e-05
+                                + z * (-2.75573143513906633035e-07
+                                    + z * (2.08757232129817482790e-09
+                                        + z * -1.13596475577881948265e-11))))));
+        // Quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
+        let q = kr.to_bits();
+        let swap = (q & 1).wrapping_neg();
+        let (sb, cb) = (s.to_bits(), c.to_bits());
+        let sin_bits = (sb & !swap) | (cb & swap);
+        let cos_bits = (cb & !swap) | (sb & swap);
+        sin[i] = f64::from_bits(sin_bits ^ ((q & 2) << 62));
+        cos[i] = f64::from_bits(cos_bits ^ ((q.wrapping_add(1) & 2) << 62));
+    }
+    (V(sin), V(cos))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{LANES, V, sincos};
+
+    #[test]
+    fn lane_sincos_is_bit_identical_to_the_scalar_one() {
+        let mut xs: Vec<f64> = (-100_000..=100_000).map(|i| i as f64 * 1.7e-4).collect();
+        xs.extend((-400..=400).map(|k| k as f64 * std::f64::consts::FRAC_PI_4));
+        xs.extend([0.0, -0.0, 1e-300, -1e-300, 1.5e6, -1.5e6, 1e15, -3e15]);
+        xs.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+        for chunk in xs.chunks(LANES) {
+            let mut lanes = [0.25; LANES];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let (s, c) = sincos(V(lanes));
+            for k in 0..LANES {
+                let (ws, wc) = crate::sincos::sincos(lanes[k]);
+                let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                assert!(same(s.0[k], ws), "sin {:e}: {:e} vs {:e}", lanes[k], s.0[k], ws);
+                assert!(same(c.0[k], wc), "cos {:e}: {:e} vs {:e}", lanes[k], c.0[k], wc);
+            }
+        }
+    }
+
+    #[test]
+    fn operators_are_the_scalar_ones_lane_by_lane() {
+        let a = V([1.5, -2.25, 3.0e-8, 7.0]);
+        let b = V([0.1, 3.0, -1.0e5, 0.3]);
+        let checks: [(V, fn(f64, f64) -> f64); 4] = [
+            (a + b, |x, y| x + y),
+            (a - b, |x, y| x - y),
+            (a * b, |x, y| x * y),
+            (a / b, |x, y| x / y),
+        ];
+        for (got, f) in checks {
+            for k in 0..LANES {
+                assert_eq!(got.0[k].to_bits(), f(a.0[k], b.0[k]).to_bits());
+            }
+        }
+        for k in 0..LANES {
+            assert_eq!((a * 0.7).0[k], a.0[k] * 0.7);
+            assert_eq!((0.7 - a).0[k], 0.7 - a.0[k]);
+            assert_eq!((0.7 / a).0[k], 0.7 / a.0[k]);
+            assert_eq!((-a).0[k], -a.0[k]);
+            assert_eq!(a.sqrt().0[k].to_bits(), a.0[k].sqrt().to_bits());
+        }
+    }
+}
