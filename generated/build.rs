@@ -16,6 +16,10 @@ fn main() {
         for tip in *tips {
             builder = builder.tip(tip);
         }
+        // `batch`: every function over 4 configurations at once (`symdyn eval`).
+        if matches!(*name, "ur5e" | "panda") {
+            builder = builder.lanes(4);
+        }
         if let Err(e) = builder.generate() {
             // A build script reports through its exit status; the message names the file.
             eprintln!("error: {e}");
