@@ -25,6 +25,7 @@
 //!   [`GenericRobot`] and the generic algorithms over a model
 //!   ([`kinematics`], [`rnea`], [`crba`], [`coriolis`], [`forward_dynamics`],
 //!   [`energy`]).
+//! - `rayon`: [`batch::par_eval`], batched evaluation in parallel chunks.
 //! - `alloc` (implied by `std`): what needs a heap, [`trajectory::JointPath`]
 //!   and [`trajectory::solve_path`], [`simulate::Simulator::record`].
 //!
@@ -40,6 +41,7 @@
 extern crate alloc;
 
 pub mod adapter;
+pub mod batch;
 pub mod control;
 #[cfg(feature = "std")]
 pub mod coriolis;

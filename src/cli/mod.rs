@@ -6,6 +6,7 @@ use symdyn::runtime::Model;
 mod args;
 mod circle;
 mod controller;
+mod eval;
 mod generate;
 mod identify;
 mod ik;
@@ -27,6 +28,8 @@ pub struct Cli {
 enum Command {
     /// Generate a standalone Rust module for a URDF (stdout unless -o).
     Generate(generate::GenerateArgs),
+    /// Evaluate a generated function over a CSV of states, batched in SIMD lanes and in parallel.
+    Eval(eval::EvalArgs),
     /// Print a robot's joints and the operation counts of its generated functions.
     Info(info::InfoArgs),
     /// Inverse kinematics: one target, or a CSV batch solved in parallel.
@@ -108,6 +111,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Generate(a) => generate::run(a),
         Command::Info(a) => info::run(a),
+        Command::Eval(a) => eval::run(a),
         Command::Ik(a) => ik::run(a),
         Command::Circle(a) => circle::run(a),
         Command::Simulate(a) => simulate::run(a),
