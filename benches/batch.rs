@@ -137,7 +137,8 @@ fn slices(c: &mut Criterion) {
     let q = states::<N>(COUNT, 3.0, 1);
     let qd = states::<N>(COUNT, 2.0, 2);
     let qdd = states::<N>(COUNT, 5.0, 3);
-    let s: Vec<([f64; N], [f64; N], [f64; N])> = (0..COUNT).map(|i| (q[i], qd[i], qdd[i])).collect();
+    let s: Vec<([f64; N], [f64; N], [f64; N])> =
+        (0..COUNT).map(|i| (q[i], qd[i], qdd[i])).collect();
     let mut out = vec![[0.0; N]; COUNT];
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)

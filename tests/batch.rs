@@ -140,8 +140,16 @@ fn batched_functions_of_awkward_mimic_and_random_robots_equal_the_scalar_ones() 
     use symdyn::runtime::Model;
     use symdyn::runtime::testing::{RandomRobotSpec, random_model, rng};
 
-    let bundled = |name: &str| Model::from_urdf_file(format!("{}/generated/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let data = |name: &str| Model::from_urdf_file(format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let bundled = |name: &str| {
+        Model::from_urdf_file(format!(
+            "{}/generated/robots/{name}.urdf",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap()
+    };
+    let data = |name: &str| {
+        Model::from_urdf_file(format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+    };
     // Γ and C are straight-line algebra like M, n³ of it, and are checked on
     // the bundled UR5e and Panda: here they would only cost compile time.
     let cubic = vec![Function::Christoffel, Function::CoriolisMatrix];
@@ -220,11 +228,7 @@ fn batched_functions_of_awkward_mimic_and_random_robots_equal_the_scalar_ones() 
          \x20   if !failures.is_empty() {{ std::process::exit(1); }}\n}}\n"
     ));
     std::fs::write(dir.path().join("main.rs"), &main).unwrap();
-    std::fs::write(
-        dir.path().join("lanes.rs"),
-        include_str!("common/lanes.rs"),
-    )
-    .unwrap();
+    std::fs::write(dir.path().join("lanes.rs"), include_str!("common/lanes.rs")).unwrap();
     let exe = dir.path().join("harness");
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
     let out = std::process::Command::new(rustc)
@@ -239,7 +243,9 @@ fn batched_functions_of_awkward_mimic_and_random_robots_equal_the_scalar_ones() 
         "the harness does not compile:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let run = std::process::Command::new(&exe).output().expect("the harness runs");
+    let run = std::process::Command::new(&exe)
+        .output()
+        .expect("the harness runs");
     let stdout = String::from_utf8_lossy(&run.stdout);
     assert!(
         run.status.success(),

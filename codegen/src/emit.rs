@@ -260,7 +260,11 @@ impl TrigSlots {
     fn angle_tokens(&self, k: usize, batched: bool) -> TokenStream {
         let input = |i: usize| {
             let il = Literal::usize_unsuffixed(i);
-            if batched { quote!(V(q[#il])) } else { quote!(q[#il]) }
+            if batched {
+                quote!(V(q[#il]))
+            } else {
+                quote!(q[#il])
+            }
         };
         if k < self.nq {
             input(k)

@@ -295,7 +295,9 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
             &model.source,
             "option lanes",
             GenerateErrorKind::InvalidOption,
-            format!("{l} lanes: a batched module has 2, 4 or 8 lanes (8 fill an AVX-512 register, 4 an AVX2 one)"),
+            format!(
+                "{l} lanes: a batched module has 2, 4 or 8 lanes (8 fill an AVX-512 register, 4 an AVX2 one)"
+            ),
         ));
     }
     if !opts.gravity.iter().all(|x| x.is_finite()) {

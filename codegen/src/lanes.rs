@@ -259,9 +259,22 @@ mod tests {
             let (s, c) = sincos(V(lanes));
             for k in 0..LANES {
                 let (ws, wc) = crate::sincos::sincos(lanes[k]);
-                let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
-                assert!(same(s.0[k], ws), "sin {:e}: {:e} vs {:e}", lanes[k], s.0[k], ws);
-                assert!(same(c.0[k], wc), "cos {:e}: {:e} vs {:e}", lanes[k], c.0[k], wc);
+                let same =
+                    |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                assert!(
+                    same(s.0[k], ws),
+                    "sin {:e}: {:e} vs {:e}",
+                    lanes[k],
+                    s.0[k],
+                    ws
+                );
+                assert!(
+                    same(c.0[k], wc),
+                    "cos {:e}: {:e} vs {:e}",
+                    lanes[k],
+                    c.0[k],
+                    wc
+                );
             }
         }
     }

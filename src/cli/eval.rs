@@ -156,10 +156,11 @@ fn read_states<const N: usize>(
                 )
             })?;
             if !x.is_finite() {
-                return Err(
-                    format!("{file}: line {line}: column {}: {field} is not finite", cols[i])
-                        .into(),
-                );
+                return Err(format!(
+                    "{file}: line {line}: column {}: {field} is not finite",
+                    cols[i]
+                )
+                .into());
             }
             let v = match slot {
                 0 => &mut s.0,
@@ -292,7 +293,10 @@ fn with_module<const N: usize>(
     let (states, lines) = read_states(&a.input, joints, args)?;
     let (results, elapsed) = eval(&states)?;
     // Finite inputs give finite results; say where if not, rather than write NaN.
-    if let Some(k) = results.iter().position(|r| r.iter().any(|x| !x.is_finite())) {
+    if let Some(k) = results
+        .iter()
+        .position(|r| r.iter().any(|x| !x.is_finite()))
+    {
         return Err(format!(
             "{}: line {}: {} of this state is not finite",
             a.input.display(),
