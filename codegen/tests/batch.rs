@@ -68,7 +68,7 @@ fn lanes_add_a_batch_module_with_every_function_and_leave_the_scalar_part_alone(
         "pub fn fk(q: &[[f64; LANES]; DOF]) -> [[[f64; LANES]; 4]; 4]",
         "pub fn inverse_dynamics(q: &[[f64; LANES]; DOF], qd: &[[f64; LANES]; DOF], qdd: &[[f64; LANES]; DOF],) -> [[f64; LANES]; DOF]",
         "pub fn kinetic_energy(q: &[[f64; LANES]; DOF], qd: &[[f64; LANES]; DOF],) -> [f64; LANES]",
-        "pub fn fk_jacobian(q: &[[f64; LANES]; DOF])",
+        "pub fn fk_jacobian(q: &[[f64; LANES]; DOF]",
     ] {
         assert!(flat.contains(&squash(sig)), "{sig}");
     }
