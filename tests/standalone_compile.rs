@@ -186,3 +186,44 @@ fn cli_generates_a_compiling_module_from_a_vendor_urdf() {
         dir.path(),
     );
 }
+
+/// A module with a `batch` submodule compiles under `#![no_std]` with
+/// `-D warnings`: with the module's own sincos on `core` alone, with libm
+/// trig through `libm` (whose sin/cos/sincos the lane type then calls).
+#[test]
+fn no_std_batched_module_compiles_under_no_std() {
+    let (rlib, deps) = libm_rlib();
+    let extern_arg = format!("libm={}", rlib.display());
+    let dep_arg = format!("dependency={}", deps.display());
+    for (fast_trig, needs_libm) in [(true, false), (false, true)] {
+        let dir = tempfile::tempdir().unwrap();
+        let model = Model::from_urdf_file(common::urdf("awkward")).unwrap();
+        let opts = Options {
+            tips: vec!["tip_left".into(), "tip_right".into()],
+            no_std: true,
+            fast_trig,
+            lanes: Some(4),
+            skip: vec![
+                symdyn::codegen::Function::Christoffel,
+                symdyn::codegen::Function::CoriolisMatrix,
+            ],
+            ..Options::default()
+        };
+        let src = generate(&model, &opts).unwrap().source;
+        assert!(src.contains("pub mod batch {"));
+        assert_eq!(src.contains("libm::"), needs_libm);
+        std::fs::write(dir.path().join("awkward.rs"), &src).unwrap();
+        let root = dir.path().join("lib.rs");
+        std::fs::write(
+            &root,
+            "#![no_std]\n#![deny(warnings)]\npub mod awkward { include!(\"awkward.rs\"); }\n",
+        )
+        .unwrap();
+        let mut args = vec!["--edition", "2021", "--crate-type", "lib", "--emit", "metadata"];
+        if needs_libm {
+            args.extend(["--extern", &extern_arg, "-L", &dep_arg]);
+        }
+        args.push(root.to_str().unwrap());
+        rustc(&args, dir.path());
+    }
+}
