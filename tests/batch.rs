@@ -153,7 +153,7 @@ fn batched_functions_of_awkward_mimic_and_random_robots_equal_the_scalar_ones() 
     // Γ and C are straight-line algebra like M, n³ of it, and are checked on
     // the bundled UR5e and Panda: here they would only cost compile time.
     let cubic = vec![Function::Christoffel, Function::CoriolisMatrix];
-    let cases = vec![
+    let cases = [
         Case {
             label: "awkward",
             model: bundled("awkward"),

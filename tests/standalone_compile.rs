@@ -219,7 +219,14 @@ fn no_std_batched_module_compiles_under_no_std() {
             "#![no_std]\n#![deny(warnings)]\npub mod awkward { include!(\"awkward.rs\"); }\n",
         )
         .unwrap();
-        let mut args = vec!["--edition", "2021", "--crate-type", "lib", "--emit", "metadata"];
+        let mut args = vec![
+            "--edition",
+            "2021",
+            "--crate-type",
+            "lib",
+            "--emit",
+            "metadata",
+        ];
         if needs_libm {
             args.extend(["--extern", &extern_arg, "-L", &dep_arg]);
         }
