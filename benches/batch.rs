@@ -1,5 +1,5 @@
 //! Batched evaluation (issue 17), per state, side by side in one run:
-//! the scalar generated functions against their 4-lane (`symdyn::generated`)
+//! the scalar generated functions against their 4-lane (`symdyn::generated::*_lanes`)
 //! and 8-lane (`benches/build.rs`) batched forms, for FK, Jacobian, M, g, ID
 //! and FD on the UR5e and the Panda; the UR5e's 4 lanes also expressed with
 //! the `wide` crate; and `runtime::batch` over 1e5 states, sequential and on
@@ -17,7 +17,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, Throughput};
-use symdyn::generated::{panda, ur5e};
+use symdyn::generated::{panda, panda_lanes, ur5e, ur5e_lanes};
 use symdyn::runtime::batch;
 
 #[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
@@ -57,7 +57,7 @@ fn packed<const N: usize, const L: usize>(xs: &[[f64; N]]) -> Vec<[[f64; L]; N]>
 
 /// Scalar, 4-lane and 8-lane (and optionally `wide`) of one function.
 macro_rules! variants {
-    ($g:expr, $m:ident, $m8:ident, $wide:tt, $f:ident($($a:ident),*)) => {{
+    ($g:expr, $m:ident, $m4:ident, $m8:ident, $wide:tt, $f:ident($($a:ident),*)) => {{
         let mut g = $g;
         g.bench_function(concat!(stringify!($f), "/scalar"), |b| {
             b.iter(|| {
@@ -69,7 +69,7 @@ macro_rules! variants {
         g.bench_function(concat!(stringify!($f), "/lanes4"), |b| {
             b.iter(|| {
                 for k in 0..STATES / 4 {
-                    black_box($m::batch::$f($(black_box(&$a.l4[k])),*));
+                    black_box($m4::batch::$f($(black_box(&$a.l4[k])),*));
                 }
             })
         });
@@ -112,7 +112,7 @@ fn input<const N: usize>(scale: f64, seed: usize) -> Input<N> {
 }
 
 macro_rules! robot {
-    ($c:expr, $m:ident, $m8:ident, $wide:tt) => {{
+    ($c:expr, $m:ident, $m4:ident, $m8:ident, $wide:tt) => {{
         const N: usize = $m::DOF;
         let q = input::<N>(3.0, 1);
         let qd = input::<N>(2.0, 2);
@@ -120,12 +120,12 @@ macro_rules! robot {
         let tau = input::<N>(20.0, 4);
         let mut g = $c.benchmark_group(concat!("batch/", stringify!($m)));
         g.throughput(Throughput::Elements(STATES as u64));
-        let g = variants!(g, $m, $m8, $wide, fk(q));
-        let g = variants!(g, $m, $m8, $wide, jacobian(q));
-        let g = variants!(g, $m, $m8, $wide, mass_matrix(q));
-        let g = variants!(g, $m, $m8, $wide, gravity(q));
-        let g = variants!(g, $m, $m8, $wide, inverse_dynamics(q, qd, qdd));
-        let g = variants!(g, $m, $m8, $wide, forward_dynamics(q, qd, tau));
+        let g = variants!(g, $m, $m4, $m8, $wide, fk(q));
+        let g = variants!(g, $m, $m4, $m8, $wide, jacobian(q));
+        let g = variants!(g, $m, $m4, $m8, $wide, mass_matrix(q));
+        let g = variants!(g, $m, $m4, $m8, $wide, gravity(q));
+        let g = variants!(g, $m, $m4, $m8, $wide, inverse_dynamics(q, qd, qdd));
+        let g = variants!(g, $m, $m4, $m8, $wide, forward_dynamics(q, qd, tau));
         g.finish();
     }};
 }
@@ -168,7 +168,7 @@ fn slices(c: &mut Criterion) {
     g.bench_function("eval_lanes4", |b| {
         b.iter(|| {
             batch::eval::<4, _, _>(&s, &mut out, |(q, qd, qdd)| {
-                ur5e::batch::inverse_dynamics(q, qd, qdd)
+                ur5e_lanes::batch::inverse_dynamics(q, qd, qdd)
             });
             black_box(&out);
         })
@@ -177,7 +177,7 @@ fn slices(c: &mut Criterion) {
         b.iter(|| {
             pool.install(|| {
                 batch::par_eval::<4, _, _, _>(&s, &mut out, |(q, qd, qdd)| {
-                    ur5e::batch::inverse_dynamics(q, qd, qdd)
+                    ur5e_lanes::batch::inverse_dynamics(q, qd, qdd)
                 })
             });
             black_box(&out);
@@ -200,7 +200,7 @@ fn main() {
     // The `wide` form computes the same bits (it is the same operations).
     let q = input::<6>(3.0, 1);
     let qd = input::<6>(2.0, 2);
-    let a = ur5e::batch::inverse_dynamics(&q.l4[0], &qd.l4[0], &q.l4[1]);
+    let a = ur5e_lanes::batch::inverse_dynamics(&q.l4[0], &qd.l4[0], &q.l4[1]);
     let b = ur5e_wide::batch::inverse_dynamics(&q.l4[0], &qd.l4[0], &q.l4[1]);
     assert_eq!(a, b, "the wide variant differs");
     let mut c = Criterion::default()
@@ -208,8 +208,8 @@ fn main() {
         .measurement_time(Duration::from_secs(2))
         .sample_size(30)
         .configure_from_args();
-    robot!(c, ur5e, ur5e_l8, ur5e_wide);
-    robot!(c, panda, panda_l8, none);
+    robot!(c, ur5e, ur5e_lanes, ur5e_l8, ur5e_wide);
+    robot!(c, panda, panda_lanes, panda_l8, none);
     slices(&mut c);
     c.final_summary();
 }

@@ -16,12 +16,22 @@ fn main() {
         for tip in *tips {
             builder = builder.tip(tip);
         }
-        // `batch`: every function over 4 configurations at once (`symdyn eval`).
-        if matches!(*name, "ur5e" | "panda") {
-            builder = builder.lanes(4);
-        }
         if let Err(e) = builder.generate() {
             // A build script reports through its exit status; the message names the file.
+            eprintln!("error: {e}");
+            std::process::exit(1);
+        }
+    }
+    // The UR5e and the Panda again with a 4-lane `batch` of the default
+    // functions (`symdyn eval`, `runtime::batch`): a module of their own, so
+    // that options of the bundled modules (derivatives) are not batched too,
+    // which would only add compile time.
+    for name in ["ur5e", "panda"] {
+        if let Err(e) = symdyn_codegen::Builder::new(format!("robots/{name}.urdf"))
+            .module_name(&format!("{name}_lanes"))
+            .lanes(4)
+            .generate()
+        {
             eprintln!("error: {e}");
             std::process::exit(1);
         }

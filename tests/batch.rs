@@ -3,8 +3,9 @@
 //! with every `f64` operation done once per lane (and Rust never fuses a
 //! multiply and an add on its own), so there is no tolerance to justify.
 //!
-//! - the bundled UR5e and Panda (`symdyn::generated`, 4 lanes, compiled with
-//!   the workspace's release settings, so vectorised): every function;
+//! - the bundled UR5e and Panda (`symdyn::generated::{ur5e_lanes, panda_lanes}`,
+//!   4 lanes, compiled with the workspace's release settings, so vectorised)
+//!   against the bundled scalar `ur5e`, `panda`: every default function;
 //! - one crate compiled with rustc holding the awkward tree (two tips,
 //!   prismatic and fixed joints), a gripper with mimic joints (scaled angles),
 //!   random trees with the parametric family and the derivatives, 2, 4 and 8
@@ -14,13 +15,13 @@
 mod lanes;
 
 use lanes::{Rand, compare, flat, soa};
-use symdyn::generated::{panda, ur5e};
+use symdyn::generated::{panda, panda_lanes, ur5e, ur5e_lanes};
 
 /// One batched function of module `$m` against the scalar one on every lane.
 macro_rules! one {
-    ($m:ident, $l:expr, $f:ident($($a:ident / $b:ident),*)) => {{
+    ($m:ident, $mb:ident, $l:expr, $f:ident($($a:ident / $b:ident),*)) => {{
         let scalar: Vec<Vec<f64>> = (0..$l).map(|k| flat(&$m::$f($(&$a[k]),*))).collect();
-        let batch = flat(&$m::batch::$f($(&$b),*));
+        let batch = flat(&$mb::batch::$f($(&$b),*));
         compare(concat!(stringify!($m), "::", stringify!($f)), &batch, &scalar).unwrap();
         1
     }};
@@ -29,9 +30,9 @@ macro_rules! one {
 /// Every batched function of a bundled module against its scalar twin, on
 /// `rounds` random batches (q within ±3.5 rad, so every sincos quadrant).
 macro_rules! check_bundled {
-    ($m:ident, $rounds:expr) => {{
+    ($m:ident, $mb:ident, $rounds:expr) => {{
         const N: usize = $m::DOF;
-        const L: usize = $m::batch::LANES;
+        const L: usize = $mb::batch::LANES;
         let mut r = Rand(0x5eed_0000 + N as u64);
         let mut checked = 0;
         for _ in 0..$rounds {
@@ -40,17 +41,17 @@ macro_rules! check_bundled {
             let qdd: [[f64; N]; L] = r.lanes(5.0);
             let tau: [[f64; N]; L] = r.lanes(20.0);
             let (qs, qds, qdds, taus) = (soa(&q), soa(&qd), soa(&qdd), soa(&tau));
-            checked += one!($m, L, fk(q / qs));
-            checked += one!($m, L, jacobian(q / qs));
-            checked += one!($m, L, fk_jacobian(q / qs));
-            checked += one!($m, L, mass_matrix(q / qs));
-            checked += one!($m, L, christoffel(q / qs));
-            checked += one!($m, L, coriolis_matrix(q / qs, qd / qds));
-            checked += one!($m, L, gravity(q / qs));
-            checked += one!($m, L, inverse_dynamics(q / qs, qd / qds, qdd / qdds));
-            checked += one!($m, L, forward_dynamics(q / qs, qd / qds, tau / taus));
-            checked += one!($m, L, kinetic_energy(q / qs, qd / qds));
-            checked += one!($m, L, potential_energy(q / qs));
+            checked += one!($m, $mb, L, fk(q / qs));
+            checked += one!($m, $mb, L, jacobian(q / qs));
+            checked += one!($m, $mb, L, fk_jacobian(q / qs));
+            checked += one!($m, $mb, L, mass_matrix(q / qs));
+            checked += one!($m, $mb, L, christoffel(q / qs));
+            checked += one!($m, $mb, L, coriolis_matrix(q / qs, qd / qds));
+            checked += one!($m, $mb, L, gravity(q / qs));
+            checked += one!($m, $mb, L, inverse_dynamics(q / qs, qd / qds, qdd / qdds));
+            checked += one!($m, $mb, L, forward_dynamics(q / qs, qd / qds, tau / taus));
+            checked += one!($m, $mb, L, kinetic_energy(q / qs, qd / qds));
+            checked += one!($m, $mb, L, potential_energy(q / qs));
         }
         checked
     }};
@@ -58,8 +59,8 @@ macro_rules! check_bundled {
 
 #[test]
 fn bundled_batched_functions_equal_the_scalar_ones_bit_for_bit() {
-    assert_eq!(check_bundled!(ur5e, 50), 50 * 11);
-    assert_eq!(check_bundled!(panda, 50), 50 * 11);
+    assert_eq!(check_bundled!(ur5e, ur5e_lanes, 50), 50 * 11);
+    assert_eq!(check_bundled!(panda, panda_lanes, 50), 50 * 11);
 }
 
 /// One module of the compiled harness: a model and the options to generate it with.

@@ -40,6 +40,19 @@ bundled! {
     awkward => Awkward, "awkward.rs";
 }
 
+/// The UR5e with a `batch` submodule: every default function over 4
+/// configurations at once, in structure-of-arrays form
+/// (`ur5e_lanes::batch::inverse_dynamics(&q, &qd, &qdd)` with `q: [[f64; 4]; 6]`);
+/// the scalar functions are [`ur5e`]'s.
+pub mod ur5e_lanes {
+    include!(concat!(env!("OUT_DIR"), "/ur5e_lanes.rs"));
+}
+
+/// The Panda with a 4-lane `batch` submodule (see [`ur5e_lanes`]).
+pub mod panda_lanes {
+    include!(concat!(env!("OUT_DIR"), "/panda_lanes.rs"));
+}
+
 /// The UR5e module generated with every function split into `#[inline(never)]`
 /// parts of at most 64 statements (a test of the splitting; use [`ur5e`]).
 #[doc(hidden)]

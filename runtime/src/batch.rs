@@ -21,7 +21,7 @@
 //! ```
 //!
 //! The same with a generated module (three arguments, one result):
-//! `batch::eval::<4, _, _>(&states, &mut tau, |(q, qd, qdd)| ur5e::batch::inverse_dynamics(q, qd, qdd))`
+//! `batch::eval::<4, _, _>(&states, &mut tau, |(q, qd, qdd)| ur5e_lanes::batch::inverse_dynamics(q, qd, qdd))`
 //! with `states: &[([f64; 6], [f64; 6], [f64; 6])]`.
 
 /// A value that packs into lanes: `f64` into `[f64; L]`, arrays element by

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 use symdyn::codegen::{Arg, Function};
-use symdyn::generated::{panda, ur5e};
+use symdyn::generated::{panda_lanes, ur5e_lanes};
 use symdyn::runtime::batch::{Lanes, par_eval};
 
 use super::CliError;
@@ -358,9 +358,11 @@ fn with_module<const N: usize>(
 pub fn run(a: EvalArgs) -> Result<(), CliError> {
     check_out_file(&a.out, "--out")?;
     match a.robot.as_str() {
-        "ur5e" => with_module(&a, &ur5e::JOINT_NAMES, |s| Ok(evaluate!(ur5e, a.function, s))),
-        "panda" => with_module(&a, &panda::JOINT_NAMES, |s| {
-            Ok(evaluate!(panda, a.function, s))
+        "ur5e" => with_module(&a, &ur5e_lanes::JOINT_NAMES, |s| {
+            Ok(evaluate!(ur5e_lanes, a.function, s))
+        }),
+        "panda" => with_module(&a, &panda_lanes::JOINT_NAMES, |s| {
+            Ok(evaluate!(panda_lanes, a.function, s))
         }),
         other => Err(format!(
             "--robot {other}: symdyn eval runs the bundled robots with batched modules, ur5e and panda \
