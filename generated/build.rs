@@ -26,6 +26,20 @@ fn main() {
             std::process::exit(1);
         }
     }
+    // The UR5e and the Panda again with a 4-lane `batch` of the default
+    // functions (`symdyn eval`, `runtime::batch`): a module of their own, so
+    // that options of the bundled modules (derivatives) are not batched too,
+    // which would only add compile time.
+    for name in ["ur5e", "panda"] {
+        if let Err(e) = symdyn_codegen::Builder::new(format!("robots/{name}.urdf"))
+            .module_name(&format!("{name}_lanes"))
+            .lanes(4)
+            .generate()
+        {
+            eprintln!("error: {e}");
+            std::process::exit(1);
+        }
+    }
     // The same UR5e with every function split into parts of at most 64
     // statements: tests check it is bit-identical to the unsplit module, which
     // exercises the splitting that large robots rely on.

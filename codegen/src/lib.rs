@@ -36,6 +36,7 @@
 // Index loops mirror the formulas (Γ_ijk, M_ij); iterator rewrites would obscure them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod batch;
 pub mod builder;
 pub mod christoffel;
 pub mod crba;
@@ -48,6 +49,7 @@ pub mod functions;
 pub mod generate;
 pub mod joint;
 pub mod kinematics;
+mod lanes;
 pub mod params;
 pub mod rnea;
 pub mod rnea_derivatives;
