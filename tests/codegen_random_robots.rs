@@ -203,3 +203,62 @@ fn momentum_form_of_the_coriolis_matrix_matches() {
         }
     }
 }
+
+/// `CoriolisForm::Auto` takes the form with fewer operations: on robots of
+/// several sizes (the bundled UR5e and humanoid, random chains of 4 to 24
+/// joints) its `coriolis_matrix` costs exactly the cheaper explicit form's
+/// count, its module is that form's module (apart from the header line that
+/// records the choice), and both outcomes occur.
+#[test]
+fn automatic_coriolis_form_is_the_cheaper_one() {
+    use symdyn_codegen::{CoriolisForm, Function, generate};
+    // Only the Coriolis matrix (and what it is built from) is generated.
+    let only_c: Vec<Function> = Function::ALL
+        .iter()
+        .copied()
+        .filter(|f| *f != Function::CoriolisMatrix)
+        .collect();
+    let cost = |model: &Model, tip: &str, form: CoriolisForm| {
+        let opts = Options {
+            tips: vec![tip.to_owned()],
+            coriolis: form,
+            skip: only_c.clone(),
+            ..Options::default()
+        };
+        let g = generate(model, &opts).unwrap();
+        let ops = g.functions.iter().find(|f| f.name == "coriolis_matrix").unwrap().ops;
+        (g, ops.total())
+    };
+    let bundled = |name: &str| {
+        let path = format!("{}/generated/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+        Model::from_urdf_file(&path).unwrap()
+    };
+    let mut robots = vec![bundled("ur5e"), bundled("humanoid")];
+    let mut r = rng(18);
+    for dof in [4, 12, 24] {
+        robots.push(random_model(&mut r, &RandomRobotSpec::chain(dof)));
+    }
+    let mut chosen = Vec::new();
+    for model in &robots {
+        let tip = model.tip_candidates()[0].to_string();
+        let (christoffel, c_ops) = cost(model, &tip, CoriolisForm::Christoffel);
+        let (momentum, m_ops) = cost(model, &tip, CoriolisForm::Momentum);
+        let (auto, a_ops) = cost(model, &tip, CoriolisForm::Auto);
+        let choice = auto.coriolis.expect("the automatic form records its choice");
+        let n = model.dof();
+        assert_eq!((choice.christoffel_ops, choice.momentum_ops), (c_ops, m_ops), "{n} DoF");
+        assert_eq!(a_ops, c_ops.min(m_ops), "{n} DoF: auto is not the cheaper form");
+        let named = if choice.form == CoriolisForm::Momentum {
+            assert!(m_ops < c_ops);
+            &momentum
+        } else {
+            assert!(c_ops <= m_ops);
+            &christoffel
+        };
+        let body = |s: &str| s.lines().filter(|l| !l.starts_with("// Coriolis matrix")).collect::<Vec<_>>().join("\n");
+        assert_eq!(body(&auto.source), body(&named.source), "{n} DoF: auto's module differs from its form's");
+        eprintln!("{n:2} DoF: christoffel {c_ops:6}, momentum {m_ops:6} -> {:?}", choice.form);
+        chosen.push(choice.form);
+    }
+    assert!(chosen.contains(&CoriolisForm::Christoffel) && chosen.contains(&CoriolisForm::Momentum));
+}

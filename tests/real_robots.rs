@@ -345,3 +345,19 @@ fn vendor_files_generate_for_every_leaf_and_compile() {
         assert!(ok, "{name} does not compile:\n{stderr}");
     }
 }
+
+/// The bundled humanoid (`generated/robots/humanoid.urdf`: 31 joints, five
+/// leaves, rotated joint origins and inertia frames) loads without warnings
+/// and every generated function, for every leaf, agrees with the generic
+/// runtime (by interpretation of the graph; the compiled module is exercised
+/// by `benches/pinocchio.rs` against Pinocchio).
+#[test]
+fn bundled_humanoid_agrees_with_the_generic_runtime() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/robots/humanoid.urdf");
+    let model = Model::from_urdf_file(&path).unwrap();
+    assert!(model.warnings.is_empty(), "{:?}", model.warnings);
+    assert_eq!(model.dof(), 31);
+    let lowered = lower(&model, &all_tips()).unwrap();
+    assert_eq!(lowered.tips.len(), 5);
+    agree::<31>(&model, &lowered, 18);
+}

@@ -137,8 +137,10 @@ impl Builder {
         self
     }
 
-    /// How the Coriolis matrix is formed (default [`CoriolisForm::Christoffel`](crate::CoriolisForm::Christoffel);
-    /// [`CoriolisForm::Momentum`](crate::CoriolisForm::Momentum) is O(n²) for long chains).
+    /// How the Coriolis matrix is formed (default [`CoriolisForm::Auto`](crate::CoriolisForm::Auto):
+    /// the form with fewer operations for this robot; name
+    /// [`CoriolisForm::Christoffel`](crate::CoriolisForm::Christoffel) or
+    /// [`CoriolisForm::Momentum`](crate::CoriolisForm::Momentum) to override).
     pub fn coriolis(mut self, form: crate::generate::CoriolisForm) -> Self {
         self.options.coriolis = form;
         self

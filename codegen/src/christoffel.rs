@@ -117,3 +117,44 @@ pub fn coriolis_matrix_from_momentum(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id
     }
     c
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use symdyn_model::Model;
+
+    /// On a tree, `m_ij` and `C_ij` of joints on different branches (neither
+    /// supports the other) are structurally zero: the zero node, never a sum
+    /// that happens to vanish, so the emitted code stores the constant 0.
+    /// Every other entry is a live expression. The bundled humanoid: legs,
+    /// head and arms branch at the pelvis and at the torso.
+    #[test]
+    fn entries_between_branches_are_the_zero_node() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../generated/robots/humanoid.urdf");
+        let model = Model::from_urdf_file(path).unwrap();
+        let mut sm = SymModel::new(&model);
+        let m = crate::crba::mass_matrix(&mut sm);
+        let gamma = christoffel(&mut sm, &m);
+        let c_gamma = coriolis_matrix(&mut sm, &gamma);
+        let c_momentum = coriolis_matrix_from_momentum(&mut sm, &m);
+        let n = model.nv();
+        let mut zeros = 0;
+        for i in 0..n {
+            for j in 0..n {
+                let related = model.supports(i, j) || model.supports(j, i);
+                for (what, e) in [("M", m[i][j]), ("C (Γ)", c_gamma[i * n + j]), ("C (p)", c_momentum[i * n + j])] {
+                    assert_eq!(
+                        sm.g.is_zero(e),
+                        !related,
+                        "{what}[{i}][{j}] ({} / {})",
+                        model.joints[i].name,
+                        model.joints[j].name
+                    );
+                }
+                zeros += usize::from(!related);
+            }
+        }
+        // 31 joints: 961 entries, of which the branches leave 580 zero.
+        assert!(zeros > n * n / 2, "{zeros}");
+    }
+}

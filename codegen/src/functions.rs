@@ -19,7 +19,7 @@ use crate::expr::Input;
 use crate::kinematics::SymModel;
 use crate::params::InertialParams;
 use crate::signature::{Arg, Dim};
-use crate::{CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea};
+use crate::{CoriolisChoice, CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea};
 
 /// Computes a function's outputs, flattened row-major in the order of its
 /// shape; `tip` indexes [`Lowering::tips`] (0 for robot-wide functions).
@@ -438,8 +438,17 @@ impl std::str::FromStr for Function {
 }
 
 fn build_coriolis_matrix(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
-    Ok(match l.coriolis {
-        CoriolisForm::Christoffel => {
+    let form = match l.coriolis {
+        CoriolisForm::Auto => l.choose_coriolis().form,
+        form => form,
+    };
+    Ok(coriolis_outputs(l, form))
+}
+
+/// `C` in one of the two explicit forms.
+fn coriolis_outputs(l: &mut Lowering, form: CoriolisForm) -> Vec<Id> {
+    match form {
+        CoriolisForm::Christoffel | CoriolisForm::Auto => {
             let gamma = l.christoffel();
             christoffel::coriolis_matrix(&mut l.sm, &gamma)
         }
@@ -447,7 +456,7 @@ fn build_coriolis_matrix(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gener
             let m = l.mass_matrix();
             christoffel::coriolis_matrix_from_momentum(&mut l.sm, &m)
         }
-    })
+    }
 }
 
 fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
@@ -576,6 +585,7 @@ pub use symdyn_model::params::BaseParams;
 
 /// The state of one lowering: the graph, the options the builders need, and
 /// the quantities several functions share, each built on first use.
+#[derive(Clone)]
 pub struct Lowering<'m> {
     /// The model in the graph.
     pub sm: SymModel<'m>,
@@ -592,6 +602,7 @@ pub struct Lowering<'m> {
     parametric_id: Option<Vec<Id>>,
     regressor: Option<Vec<Id>>,
     base_params: Option<BaseParams>,
+    coriolis_choice: Option<CoriolisChoice>,
 }
 
 impl<'m> Lowering<'m> {
@@ -615,7 +626,41 @@ impl<'m> Lowering<'m> {
             parametric_id: None,
             regressor: None,
             base_params: None,
+            coriolis_choice: None,
         }
+    }
+
+    /// The cheaper Coriolis form for this robot ([`CoriolisForm::Auto`]):
+    /// each candidate is built in a copy of this lowering, so the graph the
+    /// module is emitted from grows only by the form chosen, exactly as if it
+    /// had been named.
+    pub fn choose_coriolis(&mut self) -> CoriolisChoice {
+        if let Some(c) = self.coriolis_choice {
+            return c;
+        }
+        let cost = |form: CoriolisForm| {
+            let mut trial = self.clone();
+            let c = coriolis_outputs(&mut trial, form);
+            trial.sm.g.op_count(&c).total()
+        };
+        let christoffel_ops = cost(CoriolisForm::Christoffel);
+        let momentum_ops = cost(CoriolisForm::Momentum);
+        let choice = CoriolisChoice {
+            form: if momentum_ops < christoffel_ops {
+                CoriolisForm::Momentum
+            } else {
+                CoriolisForm::Christoffel
+            },
+            christoffel_ops,
+            momentum_ops,
+        };
+        self.coriolis_choice = Some(choice);
+        choice
+    }
+
+    /// What [`Lowering::choose_coriolis`] decided, if it was called.
+    pub fn coriolis_choice(&self) -> Option<CoriolisChoice> {
+        self.coriolis_choice
     }
 
     /// `τ(params, q, q̇, q̈)` with the parameters as inputs.

@@ -66,16 +66,37 @@ pub struct Options {
     pub strict: bool,
 }
 
-/// How `coriolis_matrix` is built; both give the Christoffel-consistent `C`.
+/// How `coriolis_matrix` is built; every form gives the same,
+/// Christoffel-consistent `C`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum CoriolisForm {
-    /// `C_ij = Σ_k Γ_ijk q̇_k` from the Christoffel symbols: O(n³) expressions,
-    /// shared with `christoffel` when both are emitted. The default.
+    /// Whichever of [`Christoffel`](Self::Christoffel) and
+    /// [`Momentum`](Self::Momentum) takes fewer operations for this robot
+    /// (the operation count of the emitted `coriolis_matrix`, after sharing;
+    /// a tie goes to `Christoffel`). The default. Both candidates are built
+    /// in copies of the graph, so the module is exactly the one the chosen
+    /// form gives when named.
     #[default]
+    Auto,
+    /// `C_ij = Σ_k Γ_ijk q̇_k` from the Christoffel symbols: O(n³) expressions,
+    /// shared with `christoffel` when both are emitted.
     Christoffel,
     /// `C = ½(Ṁ + ∂p/∂q − (∂p/∂q)ᵀ)` with the momentum `p = M q̇`: O(n²)
-    /// expressions, for long chains.
+    /// expressions.
     Momentum,
+}
+
+/// The outcome of [`CoriolisForm::Auto`]: the form taken and what each
+/// candidate costs (total operations of `coriolis_matrix`, as
+/// [`OpCount::total`](crate::expr::OpCount::total)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CoriolisChoice {
+    /// [`CoriolisForm::Christoffel`] or [`CoriolisForm::Momentum`].
+    pub form: CoriolisForm,
+    /// Operations of the Christoffel form.
+    pub christoffel_ops: usize,
+    /// Operations of the momentum form.
+    pub momentum_ops: usize,
 }
 
 impl Default for Options {
@@ -108,6 +129,9 @@ pub struct Generated {
     pub dof: usize,
     /// The tip links the kinematics were generated for, first is the default.
     pub tips: Vec<String>,
+    /// How [`CoriolisForm::Auto`] decided (None when the form was named or
+    /// `coriolis_matrix` not emitted).
+    pub coriolis: Option<CoriolisChoice>,
 }
 
 const KEYWORDS: &[&str] = &[
@@ -232,6 +256,8 @@ pub struct Lowered<'m> {
     pub tips: Vec<symdyn_model::LinkFrame>,
     /// The base parameters, when a function needed them.
     pub base_params: Option<BaseParams>,
+    /// How [`CoriolisForm::Auto`] decided, when it was asked to.
+    pub coriolis: Option<CoriolisChoice>,
 }
 
 impl Lowered<'_> {
@@ -405,11 +431,13 @@ pub fn lower_with<'m>(
         lowering.base_params();
     }
     let base_params = lowering.computed_base_params().cloned();
+    let coriolis = lowering.coriolis_choice();
     Ok(Lowered {
         sm: lowering.sm,
         specs,
         tips: lowering.tips,
         base_params,
+        coriolis,
     })
 }
 
@@ -453,6 +481,7 @@ pub fn generate_with(
         specs,
         tips,
         base_params,
+        coriolis,
     } = lower_with(model, opts, extra)?;
     let mut sizes = sm.sizes();
     sizes.base_params = base_params.as_ref().map_or(0, |b| b.columns.len());
@@ -503,6 +532,7 @@ pub fn generate_with(
             model,
             opts,
             &tips.iter().map(|t| t.link.clone()).collect::<Vec<_>>(),
+            coriolis,
         ),
     )?;
     Ok(Generated {
@@ -510,6 +540,7 @@ pub fn generate_with(
         functions: stats,
         dof: model.dof(),
         tips: tips.iter().map(|t| t.link.clone()).collect(),
+        coriolis,
     })
 }
 
@@ -639,7 +670,12 @@ fn mimic_table(model: &Model) -> TokenStream {
     }
 }
 
-fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
+fn header(
+    model: &Model,
+    opts: &Options,
+    tips: &[String],
+    coriolis: Option<CoriolisChoice>,
+) -> String {
     let file = std::path::Path::new(&model.source)
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())
@@ -667,8 +703,17 @@ fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
         opts.fast_trig,
         opts.max_statements
     ));
-    if opts.coriolis != CoriolisForm::Christoffel {
-        h.push_str(&format!("// Coriolis matrix: {:?} form\n", opts.coriolis));
+    // Nothing for the Christoffel form, named or chosen: the module is then
+    // byte for byte the one from before the automatic choice existed.
+    match (opts.coriolis, coriolis) {
+        (CoriolisForm::Momentum, _) => h.push_str("// Coriolis matrix: Momentum form\n"),
+        (CoriolisForm::Auto, Some(c)) if c.form == CoriolisForm::Momentum => {
+            h.push_str(&format!(
+                "// Coriolis matrix: Momentum form (chosen by operation count: {} against {} for the Christoffel form)\n",
+                c.momentum_ops, c.christoffel_ops
+            ))
+        }
+        _ => {}
     }
     if !opts.skip.is_empty() {
         let skipped: Vec<&str> = opts.skip.iter().map(|f| f.name()).collect();

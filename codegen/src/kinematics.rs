@@ -12,6 +12,7 @@ use crate::sym::{SymOps, SymTransform};
 
 /// A model lowered into an expression graph: joint variables, each body's
 /// transform relative to its parent and to the base.
+#[derive(Clone)]
 pub struct SymModel<'m> {
     /// The model.
     pub model: &'m Model,

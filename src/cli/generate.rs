@@ -48,8 +48,9 @@ pub struct GenerateArgs {
     #[arg(long, value_delimiter = ',', value_name = "FUNCTION", value_parser = super::args::parse_function)]
     skip: Vec<Function>,
     /// How to form the Coriolis matrix: from the Christoffel symbols (O(n³)
-    /// expressions) or from the momentum M q̇ (O(n²), for long chains).
-    #[arg(long, value_enum, default_value_t = CoriolisArg::Christoffel)]
+    /// expressions) or from the momentum M q̇ (O(n²)); by default whichever
+    /// takes fewer operations for this robot.
+    #[arg(long, value_enum, default_value_t = CoriolisArg::Auto)]
     coriolis: CoriolisArg,
     /// Split emitted functions above this many statements (at least 1).
     #[arg(long, default_value_t = Options::default().max_statements,

@@ -26,8 +26,9 @@ pub struct InfoArgs {
     #[arg(long, value_delimiter = ',', value_name = "FUNCTION", value_parser = super::args::parse_function)]
     skip: Vec<Function>,
     /// How to form the Coriolis matrix: from the Christoffel symbols (O(n³)
-    /// expressions) or from the momentum M q̇ (O(n²), for long chains).
-    #[arg(long, value_enum, default_value_t = CoriolisArg::Christoffel)]
+    /// expressions) or from the momentum M q̇ (O(n²)); by default whichever
+    /// takes fewer operations for this robot.
+    #[arg(long, value_enum, default_value_t = CoriolisArg::Auto)]
     coriolis: CoriolisArg,
 }
 
@@ -130,6 +131,18 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
             f.ops.neg,
             f.ops.total(),
             f.parts
+        )?;
+    }
+    if let Some(c) = generated.coriolis {
+        writeln!(
+            o,
+            "coriolis_matrix: {} form, chosen by operation count (christoffel {}, momentum {})",
+            match c.form {
+                symdyn::codegen::CoriolisForm::Momentum => "momentum",
+                _ => "christoffel",
+            },
+            c.christoffel_ops,
+            c.momentum_ops
         )?;
     }
     Ok(())

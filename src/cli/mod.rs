@@ -42,7 +42,9 @@ enum Command {
 /// `--coriolis`: how the Coriolis matrix is formed.
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
 pub enum CoriolisArg {
-    /// `C_ij = Σ_k Γ_ijk q̇_k` (the default).
+    /// Whichever of the two takes fewer operations for this robot (the default).
+    Auto,
+    /// `C_ij = Σ_k Γ_ijk q̇_k`.
     Christoffel,
     /// `C = ½(Ṁ + ∂p/∂q − (∂p/∂q)ᵀ)`, `p = M q̇`.
     Momentum,
@@ -51,6 +53,7 @@ pub enum CoriolisArg {
 impl From<CoriolisArg> for symdyn::codegen::CoriolisForm {
     fn from(a: CoriolisArg) -> Self {
         match a {
+            CoriolisArg::Auto => Self::Auto,
             CoriolisArg::Christoffel => Self::Christoffel,
             CoriolisArg::Momentum => Self::Momentum,
         }

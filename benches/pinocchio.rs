@@ -1,0 +1,447 @@
+//! Pinocchio as a peer: symdyn's generated code and Pinocchio 4.1 (C++, from
+//! the `pin` wheel on PyPI) side by side in one run, on the same URDF files
+//! and the same inputs, after checking that they agree.
+//!
+//! `scripts/pinocchio.sh` installs the wheel into a virtualenv under the
+//! target directory, compiles `benches/pinocchio/harness.cpp` against it and
+//! runs this bench with `SYMDYN_PINOCCHIO_HARNESS` set to the harness binary.
+//! Without that variable (e.g. under a plain `cargo bench`) the bench says so
+//! and does nothing.
+//!
+//! For each robot (UR5e, Panda, the bundled humanoid, a random 32-joint
+//! chain) the harness loads the URDF with Pinocchio's parser and reads the
+//! input sets written here (`peers::Inputs`, fixed seed). Then:
+//!
+//! 1. **Agreement** on all input sets, to `1e-9 · max(1, |Pinocchio|∞)`, per
+//!    function (`eval`), and joint order by name.
+//! 2. **Timing**, alternating: for each function, [`ROUNDS`] rounds of one
+//!    batch of generated calls and one batch of Pinocchio calls (which goes
+//!    first alternates), each batch the same number of calls cycling through
+//!    the input sets, inputs and outputs through `black_box` (the harness:
+//!    an empty `asm` barrier). Reported: the median ns per call of each, and
+//!    the median, minimum and maximum over the rounds of Pinocchio ÷ generated.
+//!
+//! Functions compared (Pinocchio's call):
+//! - `fk`: the first tip's pose; Pinocchio: its joint step
+//!   (`ForwardKinematicZeroStep`) on the joints supporting the tip only, and
+//!   the frame placement (the path to the tip, as the generated `fk`).
+//! - `fk_all` (several tips): every tip's pose; Pinocchio:
+//!   `forwardKinematics` (all joints) and `updateFramePlacement` per tip.
+//! - `jacobian`: `computeFrameJacobian(.., LOCAL_WORLD_ALIGNED)` (rows `[v; ω]`
+//!   at the tip origin in base axes, as symdyn's); includes its kinematics.
+//! - `mass_matrix`: `crba` (Pinocchio fills the upper triangle only; the check
+//!   symmetrises it outside the timed call).
+//! - `gravity`: `computeGeneralizedGravity`; `inverse_dynamics`: `rnea`;
+//!   `forward_dynamics`: `aba`; `coriolis_matrix`: `computeCoriolisMatrix`.
+//! - With `--derivatives --parameters` (UR5e, Panda: `benches/build.rs`):
+//!   `gravity_derivatives`: `computeGeneralizedGravityDerivatives`;
+//!   `inverse_dynamics_derivatives`: `computeRNEADerivatives` (∂τ/∂q, ∂τ/∂q̇);
+//!   `forward_dynamics_derivatives`: `computeABADerivatives` (∂q̈/∂q, ∂q̈/∂q̇;
+//!   both sides also form M⁻¹); `regressor`: `computeJointTorqueRegressor`
+//!   (the same parameter order and frames, `symdyn_model::params`).
+
+use std::hint::black_box;
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+use std::time::Instant;
+
+use symdyn::runtime::Model;
+
+#[path = "support/peers.rs"]
+#[allow(dead_code)]
+mod peers;
+
+use peers::{Inputs, NI, assert_close};
+
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
+mod ur5e_x {
+    include!(concat!(env!("OUT_DIR"), "/ur5e_extras.rs"));
+}
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
+mod panda_x {
+    include!(concat!(env!("OUT_DIR"), "/panda_extras.rs"));
+}
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
+mod humanoid {
+    include!(concat!(env!("OUT_DIR"), "/humanoid.rs"));
+}
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
+mod chain32 {
+    include!(concat!(env!("OUT_DIR"), "/chain32.rs"));
+}
+
+/// Alternating rounds per function.
+const ROUNDS: usize = 15;
+/// Target length of one batch, ns.
+const BATCH_NS: f64 = 4e6;
+
+/// The harness process: one robot, commands on stdin, answers on stdout.
+struct Harness {
+    child: Child,
+    stdin: ChildStdin,
+    stdout: BufReader<ChildStdout>,
+}
+
+impl Harness {
+    fn spawn(exe: &str, urdf: &str, inputs: &Path, tips: &[&str]) -> Self {
+        let mut child = Command::new(exe)
+            .arg(urdf)
+            .arg(inputs)
+            .arg(tips.join(","))
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot run the Pinocchio harness {exe}: {e}"));
+        let stdin = child.stdin.take().unwrap();
+        let stdout = BufReader::new(child.stdout.take().unwrap());
+        Self {
+            child,
+            stdin,
+            stdout,
+        }
+    }
+
+    fn ask(&mut self, line: &str) -> String {
+        writeln!(self.stdin, "{line}").unwrap();
+        self.stdin.flush().unwrap();
+        let mut answer = String::new();
+        self.stdout.read_line(&mut answer).unwrap();
+        assert!(
+            !answer.is_empty() && !answer.starts_with("error"),
+            "harness: `{line}`: {answer:?} (did it crash? run it by hand to see)"
+        );
+        answer.trim().to_owned()
+    }
+
+    fn eval(&mut self, function: &str, i: usize) -> Vec<f64> {
+        self.ask(&format!("eval {function} {i}"))
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect()
+    }
+
+    /// ns for `iters` calls.
+    fn time(&mut self, function: &str, iters: usize) -> f64 {
+        self.ask(&format!("time {function} {iters}")).parse().unwrap()
+    }
+}
+
+impl Drop for Harness {
+    fn drop(&mut self) {
+        let _ = writeln!(self.stdin, "quit");
+        let _ = self.stdin.flush();
+        let _ = self.child.wait();
+    }
+}
+
+/// Writes the input sets as the harness reads them (`{:e}` round-trips).
+fn write_inputs<const N: usize>(path: &Path, inp: &Inputs<N>) {
+    let mut s = format!("{N} {NI}\n");
+    for i in 0..NI {
+        for v in [&inp.q[i], &inp.qd[i], &inp.qdd[i], &inp.tau[i]] {
+            for x in v {
+                s.push_str(&format!("{x:e} "));
+            }
+        }
+        s.push('\n');
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// One function of one robot: the generated call (with its output
+/// flattened row-major, for the check) and Pinocchio's name for it.
+struct Case<'a> {
+    function: &'static str,
+    run: Box<dyn FnMut(usize) + 'a>,
+    output: Box<dyn Fn(usize) -> Vec<f64> + 'a>,
+}
+
+fn flat<const R: usize, const C: usize>(m: &[[f64; C]; R]) -> Vec<f64> {
+    m.iter().flatten().copied().collect()
+}
+
+/// Checks every case on every input set, then times them alternating.
+fn compare(robot: &str, pin: &mut Harness, cases: Vec<Case<'_>>, rows: &mut Vec<String>) {
+    for case in &cases {
+        for i in 0..NI {
+            let p = pin.eval(case.function, i);
+            assert_close(
+                &format!("{robot} {} input {i} (generated vs Pinocchio)", case.function),
+                &(case.output)(i),
+                &p,
+            );
+        }
+    }
+    eprintln!(
+        "{robot}: generated and Pinocchio agree to 1e-9 on {NI} inputs: {}",
+        cases.iter().map(|c| c.function).collect::<Vec<_>>().join(", ")
+    );
+    for mut case in cases {
+        // Batch size from a short Pinocchio run (both get the same).
+        let probe = pin.time(case.function, 200) / 200.0;
+        let iters = ((BATCH_NS / probe.max(1.0)) as usize).clamp(50, 2_000_000);
+        let (mut ours, mut theirs, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+        for round in 0..ROUNDS {
+            let mut rust = || {
+                let t = Instant::now();
+                for k in 0..iters {
+                    (case.run)((k + 1) & (NI - 1));
+                }
+                t.elapsed().as_nanos() as f64 / iters as f64
+            };
+            let (r, p) = if round % 2 == 0 {
+                let r = rust();
+                (r, pin.time(case.function, iters) / iters as f64)
+            } else {
+                let p = pin.time(case.function, iters) / iters as f64;
+                (rust(), p)
+            };
+            ours.push(r);
+            theirs.push(p);
+            ratio.push(p / r);
+        }
+        let (lo, hi) = ratio
+            .iter()
+            .fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        let row = format!(
+            "| {robot} | {} | {:.1} | {:.1} | {:.2} | {lo:.2}–{hi:.2} |",
+            case.function,
+            median(&mut ours),
+            median(&mut theirs),
+            median(&mut ratio)
+        );
+        println!("{row}");
+        rows.push(row);
+    }
+}
+
+/// The cases every module has.
+macro_rules! core_cases {
+    ($g:ident, $inp:expr) => {{
+        let inp = $inp;
+        let v: Vec<Case> = vec![
+            Case {
+                function: "fk",
+                run: Box::new(|i| {
+                    black_box($g::fk(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| flat(&$g::fk(&inp.q[i]))),
+            },
+            Case {
+                function: "jacobian",
+                run: Box::new(|i| {
+                    black_box($g::jacobian(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| flat(&$g::jacobian(&inp.q[i]))),
+            },
+            Case {
+                function: "mass_matrix",
+                run: Box::new(|i| {
+                    black_box($g::mass_matrix(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| flat(&$g::mass_matrix(&inp.q[i]))),
+            },
+            Case {
+                function: "gravity",
+                run: Box::new(|i| {
+                    black_box($g::gravity(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| $g::gravity(&inp.q[i]).to_vec()),
+            },
+            Case {
+                function: "inverse_dynamics",
+                run: Box::new(|i| {
+                    black_box($g::inverse_dynamics(
+                        black_box(&inp.q[i]),
+                        black_box(&inp.qd[i]),
+                        black_box(&inp.qdd[i]),
+                    ));
+                }),
+                output: Box::new(|i| {
+                    $g::inverse_dynamics(&inp.q[i], &inp.qd[i], &inp.qdd[i]).to_vec()
+                }),
+            },
+            Case {
+                function: "forward_dynamics",
+                run: Box::new(|i| {
+                    black_box($g::forward_dynamics(
+                        black_box(&inp.q[i]),
+                        black_box(&inp.qd[i]),
+                        black_box(&inp.tau[i]),
+                    ));
+                }),
+                output: Box::new(|i| {
+                    $g::forward_dynamics(&inp.q[i], &inp.qd[i], &inp.tau[i]).to_vec()
+                }),
+            },
+            Case {
+                function: "coriolis_matrix",
+                run: Box::new(|i| {
+                    black_box($g::coriolis_matrix(
+                        black_box(&inp.q[i]),
+                        black_box(&inp.qd[i]),
+                    ));
+                }),
+                output: Box::new(|i| flat(&$g::coriolis_matrix(&inp.q[i], &inp.qd[i]))),
+            },
+        ];
+        v
+    }};
+}
+
+/// The derivative and regressor cases (modules generated with
+/// `--derivatives --parameters`).
+macro_rules! extra_cases {
+    ($g:ident, $inp:expr) => {{
+        let inp = $inp;
+        let v: Vec<Case> = vec![
+            Case {
+                function: "gravity_derivatives",
+                run: Box::new(|i| {
+                    black_box($g::gravity_derivatives(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| flat(&$g::gravity_derivatives(&inp.q[i]))),
+            },
+            Case {
+                function: "inverse_dynamics_derivatives",
+                run: Box::new(|i| {
+                    black_box($g::inverse_dynamics_derivatives(
+                        black_box(&inp.q[i]),
+                        black_box(&inp.qd[i]),
+                        black_box(&inp.qdd[i]),
+                    ));
+                }),
+                output: Box::new(|i| {
+                    let (dq, dv) =
+                        $g::inverse_dynamics_derivatives(&inp.q[i], &inp.qd[i], &inp.qdd[i]);
+                    [flat(&dq), flat(&dv)].concat()
+                }),
+            },
+            Case {
+                function: "forward_dynamics_derivatives",
+                run: Box::new(|i| {
+                    black_box($g::forward_dynamics_derivatives(
+                        black_box(&inp.q[i]),
+                        black_box(&inp.qd[i]),
+                        black_box(&inp.tau[i]),
+                    ));
+                }),
+                output: Box::new(|i| {
+                    let (dq, dv, _minv) =
+                        $g::forward_dynamics_derivatives(&inp.q[i], &inp.qd[i], &inp.tau[i]);
+                    [flat(&dq), flat(&dv)].concat()
+                }),
+            },
+            Case {
+                function: "regressor",
+                run: Box::new(|i| {
+                    black_box($g::regressor(
+                        black_box(&inp.q[i]),
+                        black_box(&inp.qd[i]),
+                        black_box(&inp.qdd[i]),
+                    ));
+                }),
+                output: Box::new(|i| flat(&$g::regressor(&inp.q[i], &inp.qd[i], &inp.qdd[i]))),
+            },
+        ];
+        v
+    }};
+}
+
+/// Sets up one robot: inputs, harness, joint order, then the comparison.
+macro_rules! robot {
+    ($exe:expr, $rows:expr, $robot:literal, $urdf:expr, $g:ident, $extras:ident, $all:ident) => {{
+        const N: usize = $g::DOF;
+        let urdf: String = $urdf;
+        let model = Model::from_urdf_file(&urdf).unwrap();
+        let inp = Inputs::<N>::new(&model, 0x5eed);
+        let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
+        write_inputs(&path, &inp);
+        let mut pin = Harness::spawn($exe, &urdf, &path, &$g::TIP_LINKS);
+        let names = pin.ask("names");
+        let names: Vec<&str> = names.split_whitespace().collect();
+        assert_eq!(names, $g::JOINT_NAMES, "{}: joint order", $robot);
+        let mut cases = core_cases!($g, &inp);
+        all_tips!($all, cases, &inp);
+        extras!($extras, cases, &inp);
+        compare($robot, &mut pin, cases, $rows);
+    }};
+}
+
+/// `fk_all` for a robot with several tips (`$f` returns every tip's pose).
+macro_rules! all_tips {
+    (none, $cases:ident, $inp:expr) => {};
+    ($f:ident, $cases:ident, $inp:expr) => {{
+        let inp = $inp;
+        $cases.insert(
+            1,
+            Case {
+                function: "fk_all",
+                run: Box::new(|i| {
+                    black_box($f(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| $f(&inp.q[i]).iter().flat_map(flat).collect()),
+            },
+        );
+    }};
+}
+
+macro_rules! extras {
+    (none, $cases:ident, $inp:expr) => {};
+    ($x:ident, $cases:ident, $inp:expr) => {
+        $cases.extend(extra_cases!($x, $inp));
+    };
+}
+
+/// The humanoid's five tips.
+fn fk_all(q: &[f64; humanoid::DOF]) -> [[[f64; 4]; 4]; 5] {
+    [
+        humanoid::fk_left_ankle_pitch_link(q),
+        humanoid::fk_right_ankle_pitch_link(q),
+        humanoid::fk_head_yaw_link(q),
+        humanoid::fk_left_hand_link(q),
+        humanoid::fk_right_hand_link(q),
+    ]
+}
+
+fn main() {
+    // Under `cargo bench` the harness passes `--bench`; nothing else is taken.
+    let Some(exe) = std::env::var_os("SYMDYN_PINOCCHIO_HARNESS") else {
+        eprintln!(
+            "pinocchio: skipped: SYMDYN_PINOCCHIO_HARNESS is not set (run scripts/pinocchio.sh, \
+             which builds the Pinocchio harness and sets it)"
+        );
+        return;
+    };
+    let exe = exe.into_string().expect("harness path");
+    let only = std::env::args().skip(1).find(|a| !a.starts_with('-'));
+    let want = |r: &str| only.as_deref().is_none_or(|o| r.contains(o));
+    assert_eq!(humanoid::TIP_LINKS.len(), 5);
+    let mut rows = Vec::new();
+    if want("ur5e") {
+        robot!(&exe, &mut rows, "ur5e", peers::urdf_path("ur5e"), ur5e_x, ur5e_x, none);
+    }
+    if want("panda") {
+        robot!(&exe, &mut rows, "panda", peers::urdf_path("panda"), panda_x, panda_x, none);
+    }
+    if want("humanoid") {
+        robot!(&exe, &mut rows, "humanoid", peers::urdf_path("humanoid"), humanoid, none, fk_all);
+    }
+    if want("chain32") {
+        let urdf = concat!(env!("OUT_DIR"), "/chain32.urdf").to_owned();
+        robot!(&exe, &mut rows, "chain32", urdf, chain32, none, none);
+    }
+    println!(
+        "\n| robot | function | generated ns | Pinocchio ns | Pinocchio ÷ generated (median) | range over {ROUNDS} rounds |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for r in rows {
+        println!("{r}");
+    }
+}

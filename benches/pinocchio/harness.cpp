@@ -1,0 +1,239 @@
+// Pinocchio side of `benches/pinocchio.rs`: loads a URDF with Pinocchio's
+// parser, reads the input sets the Rust side wrote, and answers commands on
+// stdin, one per line, so that the Rust side can check agreement first and
+// then alternate timed batches of both libraries in one run:
+//
+//   names                 joint names in Pinocchio's order, one line
+//   eval FUNCTION I       FUNCTION's output on input set I, one line
+//   time FUNCTION ITERS   ITERS calls cycling through the input sets: total ns
+//   quit
+//
+// Usage: harness URDF INPUTS TIP[,TIP...]. INPUTS: a line "N SETS", then per
+// set one line of 4N numbers q, q̇, q̈, τ (angles for every joint; a
+// continuous joint, two coordinates cos/sin in Pinocchio, is converted here).
+// Matrices are printed row-major, %.17g.
+//
+// Built by scripts/pinocchio.sh against the `pin` wheel from PyPI, -O3
+// -march=native, with the algorithms compiled here (not the wheel's
+// precompiled instantiations). The model is built by the wheel's URDF parser
+// and destroyed here, so Eigen's alignment and allocator must be the wheel's
+// (an x86-64 baseline build: 16-byte alignment, plain malloc): with AVX,
+// Eigen would otherwise align to 32/64 bytes and free through its own
+// offset-storing allocator what glibc's malloc allocated (a crash in
+// ~ModelTpl). Hence EIGEN_MAX_ALIGN_BYTES=16, EIGEN_MAX_STATIC_ALIGN_BYTES=16
+// and EIGEN_MALLOC_ALREADY_ALIGNED=1; vectorised code still uses AVX, with
+// unaligned loads.
+
+#include <pinocchio/algorithm/aba-derivatives.hpp>
+#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/regressor.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#if EIGEN_MAX_ALIGN_BYTES != 16 || EIGEN_MAX_STATIC_ALIGN_BYTES != 16 || !EIGEN_MALLOC_ALREADY_ALIGNED
+#error "build with the wheel's alignment and allocator: see the comment above"
+#endif
+
+using namespace pinocchio;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// Keeps a result alive without a call through a pointer (like black_box).
+template <typename T> static inline void keep(T const &x) { asm volatile("" : : "g"(&x) : "memory"); }
+
+struct Set {
+  VectorXd q, v, a, tau;
+};
+
+static Model model;
+static Data *data;
+static std::vector<Set> sets;
+static std::vector<FrameIndex> tips;
+static MatrixXd J, dg;
+
+// Forward kinematics of the joints supporting the first tip only (the path
+// to it, as the generated `fk` computes), with Pinocchio's own joint step.
+static void fk_path(const VectorXd &q) {
+  const FrameIndex f = tips[0];
+  const JointIndex parent = model.frames[f].parentJoint;
+  typedef impl::ForwardKinematicZeroStep<double, 0, JointCollectionDefaultTpl, VectorXd> Step;
+  for (JointIndex j : model.supports[parent]) {
+    if (j == 0) continue;
+    Step::run(model.joints[j], data->joints[j], Step::ArgsType(model, *data, q));
+  }
+  data->oMf[f] = data->oMi[parent] * model.frames[f].placement;
+}
+
+static void row_major(std::ostringstream &o, const MatrixXd &m) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.17g ", m(r, c));
+      o << b;
+    }
+}
+
+// One call of each function; `show` prints the result of the last call.
+#define FUNCTIONS(X)                                                                   \
+  X(fk, { fk_path(s.q); keep(d.oMf[tips[0]]); },                                       \
+    { row_major(o, d.oMf[tips[0]].toHomogeneousMatrix()); })                          \
+  X(fk_all,                                                                            \
+    {                                                                                  \
+      forwardKinematics(model, d, s.q);                                                \
+      for (FrameIndex f : tips) { updateFramePlacement(model, d, f); keep(d.oMf[f]); } \
+    },                                                                                 \
+    { for (FrameIndex f : tips) row_major(o, d.oMf[f].toHomogeneousMatrix()); })      \
+  X(jacobian,                                                                          \
+    { computeFrameJacobian(model, d, s.q, tips[0], LOCAL_WORLD_ALIGNED, J); keep(J); }, \
+    { row_major(o, J); })                                                              \
+  X(mass_matrix, { crba(model, d, s.q); keep(d.M); },                                  \
+    {                                                                                  \
+      MatrixXd m = d.M;                                                                \
+      m.triangularView<Eigen::StrictlyLower>() = m.transpose();                        \
+      row_major(o, m);                                                                 \
+    })                                                                                 \
+  X(gravity, { computeGeneralizedGravity(model, d, s.q); keep(d.g); },                 \
+    { row_major(o, d.g.transpose()); })                                                \
+  X(inverse_dynamics, { rnea(model, d, s.q, s.v, s.a); keep(d.tau); },                 \
+    { row_major(o, d.tau.transpose()); })                                              \
+  X(forward_dynamics, { aba(model, d, s.q, s.v, s.tau); keep(d.ddq); },                \
+    { row_major(o, d.ddq.transpose()); })                                              \
+  X(coriolis_matrix, { computeCoriolisMatrix(model, d, s.q, s.v); keep(d.C); },        \
+    { row_major(o, d.C); })                                                            \
+  X(gravity_derivatives, { computeGeneralizedGravityDerivatives(model, d, s.q, dg); keep(dg); }, \
+    { row_major(o, dg); })                                                             \
+  X(inverse_dynamics_derivatives,                                                      \
+    { computeRNEADerivatives(model, d, s.q, s.v, s.a); keep(d.dtau_dq); keep(d.dtau_dv); }, \
+    { row_major(o, d.dtau_dq); row_major(o, d.dtau_dv); })                             \
+  X(forward_dynamics_derivatives,                                                      \
+    { computeABADerivatives(model, d, s.q, s.v, s.tau); keep(d.ddq_dq); keep(d.ddq_dv); }, \
+    { row_major(o, d.ddq_dq); row_major(o, d.ddq_dv); })                               \
+  X(regressor,                                                                         \
+    { computeJointTorqueRegressor(model, d, s.q, s.v, s.a); keep(d.jointTorqueRegressor); }, \
+    { row_major(o, d.jointTorqueRegressor); })
+
+#define DEFINE(name, body, print)                                    \
+  static inline void run_##name(const Set &s) { Data &d = *data; body } \
+  static void show_##name(std::ostringstream &o) { Data &d = *data; (void)d; print }
+FUNCTIONS(DEFINE)
+
+// The timed loop, one instance per function (the call is inlined; nothing is
+// dispatched per iteration).
+template <void (*F)(const Set &)> static long long timed(long iters, size_t mask) {
+  auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < iters; ++k) F(sets[(k + 1) & mask]);
+  auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
+}
+
+// `eval` (iters < 0: run on set `i` and print) or `time` (iters calls).
+static bool dispatch(const std::string &fn, size_t i, long iters, std::ostringstream &o) {
+  const size_t mask = sets.size() - 1;  // a power of two, checked on the Rust side
+#define CASE(name, body, print)                    \
+  if (fn == #name) {                               \
+    if (iters < 0) {                               \
+      run_##name(sets[i]);                         \
+      show_##name(o);                              \
+    } else {                                       \
+      o << timed<run_##name>(iters, mask);         \
+    }                                              \
+    return true;                                   \
+  }
+  FUNCTIONS(CASE)
+  return false;
+}
+
+int main(int argc, char **argv) {
+  if (argc != 4) {
+    std::cerr << "usage: harness URDF INPUTS TIP[,TIP...]\n";
+    return 2;
+  }
+  pinocchio::urdf::buildModel(argv[1], model);
+  data = new Data(model);
+  J = MatrixXd::Zero(6, model.nv);
+  dg = MatrixXd::Zero(model.nv, model.nv);
+  std::stringstream tl(argv[3]);
+  for (std::string t; std::getline(tl, t, ',');) {
+    if (!model.existFrame(t)) {
+      std::cerr << "harness: " << argv[1] << ": no frame `" << t << "`\n";
+      return 1;
+    }
+    tips.push_back(model.getFrameId(t));
+  }
+  std::ifstream in(argv[2]);
+  int n = 0, count = 0;
+  in >> n >> count;
+  if (!in || n != model.nv) {
+    std::cerr << "harness: " << argv[2] << ": " << n << " joints, Pinocchio has " << model.nv << "\n";
+    return 1;
+  }
+  for (int k = 0; k < count; ++k) {
+    Set s;
+    VectorXd angles(n);
+    s.v.resize(n);
+    s.a.resize(n);
+    s.tau.resize(n);
+    for (int i = 0; i < n; ++i) in >> angles[i];
+    for (int i = 0; i < n; ++i) in >> s.v[i];
+    for (int i = 0; i < n; ++i) in >> s.a[i];
+    for (int i = 0; i < n; ++i) in >> s.tau[i];
+    if (!in) {
+      std::cerr << "harness: " << argv[2] << ": short input set " << k << "\n";
+      return 1;
+    }
+    s.q.resize(model.nq);
+    for (JointIndex j = 1; j < (JointIndex)model.njoints; ++j) {
+      const int iq = model.idx_qs[j], iv = model.idx_vs[j];
+      if (model.nqs[j] == 1)
+        s.q[iq] = angles[iv];
+      else if (model.nqs[j] == 2 && model.nvs[j] == 1) {  // continuous: cos, sin
+        s.q[iq] = std::cos(angles[iv]);
+        s.q[iq + 1] = std::sin(angles[iv]);
+      } else {
+        std::cerr << "harness: joint " << model.names[j] << " has nq " << model.nqs[j] << "\n";
+        return 1;
+      }
+    }
+    sets.push_back(s);
+  }
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    std::istringstream cmd(line);
+    std::string op, fn;
+    cmd >> op;
+    std::ostringstream out;
+    if (op == "quit") break;
+    if (op == "names") {
+      for (JointIndex j = 1; j < (JointIndex)model.njoints; ++j) out << model.names[j] << ' ';
+    } else if (op == "eval" || op == "time") {
+      long arg = -1;
+      cmd >> fn >> arg;
+      const bool eval = op == "eval";
+      if (arg < 0 || (eval && (size_t)arg >= sets.size()) ||
+          !dispatch(fn, eval ? (size_t)arg : 0, eval ? -1 : arg, out)) {
+        out.str("");
+        out << "error: bad " << op << " " << fn;
+      }
+    } else {
+      out << "error: unknown command";
+    }
+    std::cout << out.str() << std::endl;
+  }
+  delete data;
+  return 0;
+}
