@@ -125,9 +125,11 @@ mod tests {
 
     /// On a tree, `m_ij` and `C_ij` of joints on different branches (neither
     /// supports the other) are structurally zero: the zero node, never a sum
-    /// that happens to vanish, so the emitted code stores the constant 0.
-    /// Every other entry is a live expression. The bundled humanoid: legs,
-    /// head and arms branch at the pelvis and at the torso.
+    /// that happens to vanish, so the emitted code stores the constant 0 and
+    /// computes nothing for them. Every other entry of M is a live
+    /// expression (of C not always: a leaf's own `C_ii` folds to zero too).
+    /// The bundled humanoid: legs, head and arms branch at the pelvis and at
+    /// the torso.
     #[test]
     fn entries_between_branches_are_the_zero_node() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../generated/robots/humanoid.urdf");
@@ -142,19 +144,17 @@ mod tests {
         for i in 0..n {
             for j in 0..n {
                 let related = model.supports(i, j) || model.supports(j, i);
-                for (what, e) in [("M", m[i][j]), ("C (Γ)", c_gamma[i * n + j]), ("C (p)", c_momentum[i * n + j])] {
-                    assert_eq!(
-                        sm.g.is_zero(e),
-                        !related,
-                        "{what}[{i}][{j}] ({} / {})",
-                        model.joints[i].name,
-                        model.joints[j].name
-                    );
+                let at = format!("[{i}][{j}] ({} / {})", model.joints[i].name, model.joints[j].name);
+                assert_eq!(sm.g.is_zero(m[i][j]), !related, "M{at}");
+                if !related {
+                    assert!(sm.g.is_zero(c_gamma[i * n + j]), "C (Γ form){at}");
+                    assert!(sm.g.is_zero(c_momentum[i * n + j]), "C (momentum form){at}");
+                    zeros += 1;
                 }
-                zeros += usize::from(!related);
             }
         }
-        // 31 joints: 961 entries, of which the branches leave 580 zero.
-        assert!(zeros > n * n / 2, "{zeros}");
+        // 31 joints, 961 entries: 124 ancestor pairs (both orders) and the
+        // diagonal are related, the other 682 are zero.
+        assert_eq!(zeros, 682);
     }
 }
