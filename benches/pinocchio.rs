@@ -367,6 +367,7 @@ macro_rules! robot {
         let names = pin.ask("names");
         let names: Vec<&str> = names.split_whitespace().collect();
         assert_eq!(names, $g::JOINT_NAMES, "{}: joint order", $robot);
+        #[allow(unused_mut)] // extended only for some robots
         let mut cases = core_cases!($g, &inp);
         all_tips!($all, cases, &inp);
         extras!($extras, cases, &inp);

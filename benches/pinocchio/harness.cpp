@@ -60,7 +60,9 @@ struct Set {
   VectorXd q, v, a, tau;
 };
 
-static Model model;
+// Pointers, not objects: a global Model would be constructed before the
+// template static Model::gravity981 it copies is initialised (zero gravity).
+static Model *pmodel;
 static Data *data;
 static std::vector<Set> sets;
 static std::vector<FrameIndex> tips;
@@ -69,6 +71,7 @@ static MatrixXd J, dg;
 // Forward kinematics of the joints supporting the first tip only (the path
 // to it, as the generated `fk` computes), with Pinocchio's own joint step.
 static void fk_path(const VectorXd &q) {
+  const Model &model = *pmodel;
   const FrameIndex f = tips[0];
   const JointIndex parent = model.frames[f].parentJoint;
   typedef impl::ForwardKinematicZeroStep<double, 0, JointCollectionDefaultTpl, VectorXd> Step;
@@ -128,8 +131,8 @@ static void row_major(std::ostringstream &o, const MatrixXd &m) {
     { row_major(o, d.jointTorqueRegressor); })
 
 #define DEFINE(name, body, print)                                    \
-  static inline void run_##name(const Set &s) { Data &d = *data; body } \
-  static void show_##name(std::ostringstream &o) { Data &d = *data; (void)d; print }
+  static inline void run_##name(const Set &s) { const Model &model = *pmodel; Data &d = *data; body } \
+  static void show_##name(std::ostringstream &o) { const Model &model = *pmodel; Data &d = *data; (void)model; (void)d; print }
 FUNCTIONS(DEFINE)
 
 // The timed loop, one instance per function (the call is inlined; nothing is
@@ -163,7 +166,9 @@ int main(int argc, char **argv) {
     std::cerr << "usage: harness URDF INPUTS TIP[,TIP...]\n";
     return 2;
   }
+  Model model;
   pinocchio::urdf::buildModel(argv[1], model);
+  pmodel = &model;
   data = new Data(model);
   J = MatrixXd::Zero(6, model.nv);
   dg = MatrixXd::Zero(model.nv, model.nv);
