@@ -123,7 +123,9 @@ impl Harness {
 
     /// ns for `iters` calls.
     fn time(&mut self, function: &str, iters: usize) -> f64 {
-        self.ask(&format!("time {function} {iters}")).parse().unwrap()
+        self.ask(&format!("time {function} {iters}"))
+            .parse()
+            .unwrap()
     }
 }
 
@@ -172,7 +174,10 @@ fn compare(robot: &str, pin: &mut Harness, cases: Vec<Case<'_>>, rows: &mut Vec<
         for i in 0..NI {
             let p = pin.eval(case.function, i);
             assert_close(
-                &format!("{robot} {} input {i} (generated vs Pinocchio)", case.function),
+                &format!(
+                    "{robot} {} input {i} (generated vs Pinocchio)",
+                    case.function
+                ),
                 &(case.output)(i),
                 &p,
             );
@@ -180,7 +185,11 @@ fn compare(robot: &str, pin: &mut Harness, cases: Vec<Case<'_>>, rows: &mut Vec<
     }
     eprintln!(
         "{robot}: generated and Pinocchio agree to 1e-9 on {NI} inputs: {}",
-        cases.iter().map(|c| c.function).collect::<Vec<_>>().join(", ")
+        cases
+            .iter()
+            .map(|c| c.function)
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     for mut case in cases {
         // Batch size from a short Pinocchio run (both get the same).
@@ -361,7 +370,8 @@ macro_rules! robot {
         let urdf: String = $urdf;
         let model = Model::from_urdf_file(&urdf).unwrap();
         let inp = Inputs::<N>::new(&model, 0x5eed);
-        let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
+        let path =
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
         write_inputs(&path, &inp);
         let mut pin = Harness::spawn($exe, &urdf, &path, &$g::TIP_LINKS);
         let names = pin.ask("names");
@@ -426,13 +436,37 @@ fn main() {
     assert_eq!(humanoid::TIP_LINKS.len(), 5);
     let mut rows = Vec::new();
     if want("ur5e") {
-        robot!(&exe, &mut rows, "ur5e", peers::urdf_path("ur5e"), ur5e_x, ur5e_x, none);
+        robot!(
+            &exe,
+            &mut rows,
+            "ur5e",
+            peers::urdf_path("ur5e"),
+            ur5e_x,
+            ur5e_x,
+            none
+        );
     }
     if want("panda") {
-        robot!(&exe, &mut rows, "panda", peers::urdf_path("panda"), panda_x, panda_x, none);
+        robot!(
+            &exe,
+            &mut rows,
+            "panda",
+            peers::urdf_path("panda"),
+            panda_x,
+            panda_x,
+            none
+        );
     }
     if want("humanoid") {
-        robot!(&exe, &mut rows, "humanoid", peers::urdf_path("humanoid"), humanoid, none, fk_all);
+        robot!(
+            &exe,
+            &mut rows,
+            "humanoid",
+            peers::urdf_path("humanoid"),
+            humanoid,
+            none,
+            fk_all
+        );
     }
     if want("chain32") {
         let urdf = concat!(env!("OUT_DIR"), "/chain32.urdf").to_owned();

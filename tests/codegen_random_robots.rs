@@ -226,11 +226,19 @@ fn automatic_coriolis_form_is_the_cheaper_one() {
             ..Options::default()
         };
         let g = generate(model, &opts).unwrap();
-        let ops = g.functions.iter().find(|f| f.name == "coriolis_matrix").unwrap().ops;
+        let ops = g
+            .functions
+            .iter()
+            .find(|f| f.name == "coriolis_matrix")
+            .unwrap()
+            .ops;
         (g, ops.total())
     };
     let bundled = |name: &str| {
-        let path = format!("{}/generated/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+        let path = format!(
+            "{}/generated/robots/{name}.urdf",
+            env!("CARGO_MANIFEST_DIR")
+        );
         Model::from_urdf_file(&path).unwrap()
     };
     let mut robots = vec![bundled("ur5e"), bundled("humanoid")];
@@ -244,10 +252,20 @@ fn automatic_coriolis_form_is_the_cheaper_one() {
         let (christoffel, c_ops) = cost(model, &tip, CoriolisForm::Christoffel);
         let (momentum, m_ops) = cost(model, &tip, CoriolisForm::Momentum);
         let (auto, a_ops) = cost(model, &tip, CoriolisForm::Auto);
-        let choice = auto.coriolis.expect("the automatic form records its choice");
+        let choice = auto
+            .coriolis
+            .expect("the automatic form records its choice");
         let n = model.dof();
-        assert_eq!((choice.christoffel_ops, choice.momentum_ops), (c_ops, m_ops), "{n} DoF");
-        assert_eq!(a_ops, c_ops.min(m_ops), "{n} DoF: auto is not the cheaper form");
+        assert_eq!(
+            (choice.christoffel_ops, choice.momentum_ops),
+            (c_ops, m_ops),
+            "{n} DoF"
+        );
+        assert_eq!(
+            a_ops,
+            c_ops.min(m_ops),
+            "{n} DoF: auto is not the cheaper form"
+        );
         let named = if choice.form == CoriolisForm::Momentum {
             assert!(m_ops < c_ops);
             &momentum
@@ -255,10 +273,24 @@ fn automatic_coriolis_form_is_the_cheaper_one() {
             assert!(c_ops <= m_ops);
             &christoffel
         };
-        let body = |s: &str| s.lines().filter(|l| !l.starts_with("// Coriolis matrix")).collect::<Vec<_>>().join("\n");
-        assert_eq!(body(&auto.source), body(&named.source), "{n} DoF: auto's module differs from its form's");
-        eprintln!("{n:2} DoF: christoffel {c_ops:6}, momentum {m_ops:6} -> {:?}", choice.form);
+        let body = |s: &str| {
+            s.lines()
+                .filter(|l| !l.starts_with("// Coriolis matrix"))
+                .collect::<Vec<_>>()
+                .join("\n")
+        };
+        assert_eq!(
+            body(&auto.source),
+            body(&named.source),
+            "{n} DoF: auto's module differs from its form's"
+        );
+        eprintln!(
+            "{n:2} DoF: christoffel {c_ops:6}, momentum {m_ops:6} -> {:?}",
+            choice.form
+        );
         chosen.push(choice.form);
     }
-    assert!(chosen.contains(&CoriolisForm::Christoffel) && chosen.contains(&CoriolisForm::Momentum));
+    assert!(
+        chosen.contains(&CoriolisForm::Christoffel) && chosen.contains(&CoriolisForm::Momentum)
+    );
 }

@@ -132,7 +132,10 @@ mod tests {
     /// the torso.
     #[test]
     fn entries_between_branches_are_the_zero_node() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../generated/robots/humanoid.urdf");
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../generated/robots/humanoid.urdf"
+        );
         let model = Model::from_urdf_file(path).unwrap();
         let mut sm = SymModel::new(&model);
         let m = crate::crba::mass_matrix(&mut sm);
@@ -144,7 +147,10 @@ mod tests {
         for i in 0..n {
             for j in 0..n {
                 let related = model.supports(i, j) || model.supports(j, i);
-                let at = format!("[{i}][{j}] ({} / {})", model.joints[i].name, model.joints[j].name);
+                let at = format!(
+                    "[{i}][{j}] ({} / {})",
+                    model.joints[i].name, model.joints[j].name
+                );
                 assert_eq!(sm.g.is_zero(m[i][j]), !related, "M{at}");
                 if !related {
                     assert!(sm.g.is_zero(c_gamma[i * n + j]), "C (Γ form){at}");

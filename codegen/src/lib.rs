@@ -59,7 +59,7 @@ pub use builder::{BuildError, Builder};
 pub use error::{GenerateError, GenerateErrorKind};
 pub use functions::{BaseParams, Function, FunctionDef, Lowering, Needs, Scope};
 pub use generate::{
-    CoriolisChoice, CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate, generate_with, lower,
-    lower_with, sanitize_ident,
+    CoriolisChoice, CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate,
+    generate_with, lower, lower_with, sanitize_ident,
 };
 pub use signature::{Arg, Dim};
