@@ -48,7 +48,8 @@ source=$root/benches/pinocchio/harness.cpp
 if [ ! -x "$harness" ] || [ "$source" -nt "$harness" ]; then
     echo "pinocchio: compiling the harness (a few minutes: Pinocchio is header templates)" >&2
     # The wheel's alignment and allocator (see harness.cpp); the Boost limits
-    # are the ones Pinocchio's CMake targets export.
+    # are the ones Pinocchio's CMake targets export. -Wno-stringop-overread:
+    # GCC 12 false positives in Pinocchio's composite joint (not used here).
     "$cxx" -std=c++17 -O3 -march=native -DNDEBUG -Wno-stringop-overread \
         -DEIGEN_MAX_ALIGN_BYTES=16 -DEIGEN_MAX_STATIC_ALIGN_BYTES=16 -DEIGEN_MALLOC_ALREADY_ALIGNED=1 \
         -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
