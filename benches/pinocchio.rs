@@ -49,7 +49,6 @@ use std::time::Instant;
 use symdyn::runtime::Model;
 
 #[path = "support/peers.rs"]
-#[allow(dead_code)]
 mod peers;
 
 use peers::{Inputs, NI, assert_close};
