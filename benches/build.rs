@@ -1,7 +1,15 @@
 //! The UR5e and the Panda with every optional function (`--parameters`,
-//! `--derivatives`), for `benches/extras.rs`; and with 8-lane batch modules,
-//! plus a UR5e whose 4-lane batch is expressed with the `wide` crate instead of
-//! plain arrays (the measurement behind that choice), for `benches/batch.rs`.
+//! `--derivatives`), for `benches/extras.rs` and `benches/pinocchio.rs`; with
+//! 8-lane batch modules, plus a UR5e whose 4-lane batch is expressed with the
+//! `wide` crate instead of plain arrays (the measurement behind that choice),
+//! for `benches/batch.rs`; the bundled humanoid (every leaf a tip) and a
+//! random 32-joint chain (the scaling study's, `support/random_urdf.rs`, seed
+//! 7; written to OUT_DIR so that Pinocchio loads the same file), for
+//! `benches/pinocchio.rs`.
+
+#[path = "support/random_urdf.rs"]
+#[allow(dead_code)]
+mod random_urdf;
 
 use symdyn_codegen::{Builder, Function};
 
@@ -43,7 +51,28 @@ fn main() {
     if std::fs::read_to_string(&path).ok().as_deref() != Some(wide.as_str()) {
         std::fs::write(&path, wide).unwrap_or_else(|e| fail(e));
     }
+    if let Err(e) = Builder::new("../generated/robots/humanoid.urdf")
+        .module_name("humanoid")
+        .tip("all")
+        .generate()
+    {
+        fail(e);
+    }
+    let chain = random_urdf::random_robot(random_urdf::Shape::Chain, 32, 7);
+    let chain_path = out.join("chain32.urdf");
+    std::fs::write(&chain_path, &chain.urdf).unwrap_or_else(|e| fail(e));
+    std::fs::write(out.join("chain32.tip"), &chain.tip).unwrap_or_else(|e| fail(e));
+    // The Christoffel symbols (32³ outputs) are not compared: Pinocchio has none.
+    if let Err(e) = Builder::new(&chain_path)
+        .module_name("chain32")
+        .tip(&chain.tip)
+        .skip(Function::Christoffel)
+        .generate()
+    {
+        fail(e);
+    }
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=support/random_urdf.rs");
 }
 
 /// Replaces the identifier `from` by `to` (whole words only).
