@@ -63,11 +63,15 @@ impl<'m> SymJoint<'m> {
 
     /// The configuration map: joint frame → body frame.
     fn joint_motion(&self, g: &mut Graph, q: &[Id]) -> SymTransform {
+        if self.joint.kind == JointKind::FreeFlyer {
+            return free_flyer_pose(g, &q[self.joint.q_range()]);
+        }
         let axis = &self.joint.axis;
         let (x, offset) = self.position(g, q);
         let one = g.one();
         let zero = g.zero();
         match self.joint.kind {
+            JointKind::FreeFlyer => unreachable!("handled above"),
             JointKind::Prismatic => {
                 let a = g.v3c(axis);
                 let b = g.constant(offset);
@@ -178,5 +182,30 @@ impl<'m> SymJoint<'m> {
                 linear: g.vscale(c.mass, &axis),
             }
         }
+    }
+}
+
+/// The free-flyer's pose `(R(quat), p)` from `[x y z, qx qy qz qw]`: the
+/// quaternion by the unit formula (as `symdyn_model::quaternion_to_rotation`),
+/// taken as given and without a branch.
+pub fn free_flyer_pose(g: &mut Graph, q: &[Id]) -> SymTransform {
+    let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
+    let two = g.constant(2.0);
+    let one = g.one();
+    let (tx, ty, tz) = (g.mul(two, x), g.mul(two, y), g.mul(two, z));
+    let (twx, twy, twz) = (g.mul(tx, w), g.mul(ty, w), g.mul(tz, w));
+    let (txx, txy, txz) = (g.mul(tx, x), g.mul(ty, x), g.mul(tz, x));
+    let (tyy, tyz, tzz) = (g.mul(ty, y), g.mul(tz, y), g.mul(tz, z));
+    let d0 = g.add(tyy, tzz);
+    let d1 = g.add(txx, tzz);
+    let d2 = g.add(txx, tyy);
+    let r = [
+        [g.sub(one, d0), g.sub(txy, twz), g.add(txz, twy)],
+        [g.add(txy, twz), g.sub(one, d1), g.sub(tyz, twx)],
+        [g.sub(txz, twy), g.add(tyz, twx), g.sub(one, d2)],
+    ];
+    SymTransform {
+        r,
+        p: [q[0], q[1], q[2]],
     }
 }

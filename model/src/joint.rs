@@ -32,12 +32,19 @@ pub enum JointKind {
     Continuous,
     /// Translation along the axis.
     Prismatic,
+    /// The free-flyer root of a floating-base model (Pinocchio's
+    /// `JointModelFreeFlyer`): `q = [x y z, qx qy qz qw]`, the base position
+    /// in the world frame and its orientation as a unit quaternion (`nq = 7`);
+    /// `v = [vx vy vz, wx wy wz]`, the base's spatial velocity in the base
+    /// frame, linear first (`nv = 6`). Not a URDF joint type: added at the
+    /// root by [`Base::Floating`](crate::model::Base::Floating).
+    FreeFlyer,
 }
 
 impl JointKind {
     /// True for revolute and continuous joints.
     pub fn is_rotational(self) -> bool {
-        !matches!(self, JointKind::Prismatic)
+        matches!(self, JointKind::Revolute | JointKind::Continuous)
     }
 
     /// The URDF spelling.
@@ -46,6 +53,7 @@ impl JointKind {
             JointKind::Revolute => "revolute",
             JointKind::Continuous => "continuous",
             JointKind::Prismatic => "prismatic",
+            JointKind::FreeFlyer => "floating",
         }
     }
 
@@ -53,6 +61,7 @@ impl JointKind {
     pub fn nq(self) -> usize {
         match self {
             JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+            JointKind::FreeFlyer => 7,
         }
     }
 
@@ -60,6 +69,7 @@ impl JointKind {
     pub fn nv(self) -> usize {
         match self {
             JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+            JointKind::FreeFlyer => 6,
         }
     }
 }
@@ -155,9 +165,14 @@ impl Joint {
 
     /// The configuration map: joint frame → body frame for the joint's own
     /// coordinates `q_j` (`nq` of them): a rotation about, or a translation
-    /// along, the axis.
+    /// along, the axis; for the free-flyer, the base pose (the quaternion
+    /// taken as given, not normalised: see [`quaternion_to_rotation`]).
     pub fn joint_motion(&self, q_j: &[f64]) -> RigidTransform {
         match self.kind {
+            JointKind::FreeFlyer => RigidTransform {
+                rotation: quaternion_to_rotation(&[q_j[3], q_j[4], q_j[5], q_j[6]]),
+                translation: Vector3::new(q_j[0], q_j[1], q_j[2]),
+            },
             JointKind::Prismatic => RigidTransform {
                 rotation: Matrix3::identity(),
                 translation: self.axis * q_j[0],
@@ -172,20 +187,78 @@ impl Joint {
     /// `parent body frame → body frame` in configuration `q` (the whole
     /// configuration vector; the joint reads its own coordinates).
     pub fn transform(&self, q: &[f64]) -> RigidTransform {
-        self.origin.compose(&self.joint_motion(&[self.position(q)]))
+        let motion = match self.kind {
+            JointKind::FreeFlyer => self.joint_motion(&q[self.q_range()]),
+            _ => self.joint_motion(&[self.position(q)]),
+        };
+        self.origin.compose(&motion)
     }
 
     /// The joint's motion subspace `S` in body coordinates: the body's
     /// velocity relative to its parent per unit `q̇`. `(a, 0)` for a rotational
     /// joint, `(0, a)` for a prismatic one, `a` the unit axis. It is constant,
     /// because the axis is fixed in the frame the joint moves.
+    ///
+    /// # Panics
+    /// For the free-flyer, whose subspace has six columns: see
+    /// [`Joint::motion_column`].
     pub fn motion_subspace(&self) -> Motion {
+        assert!(
+            self.kind != JointKind::FreeFlyer,
+            "the free-flyer has six motion columns: use Joint::motion_column"
+        );
         if self.kind.is_rotational() {
             Motion::new(self.axis, Vector3::zeros())
         } else {
             Motion::new(Vector3::zeros(), self.axis)
         }
     }
+}
+
+impl Joint {
+    /// Column `k < kind.nv()` of the motion subspace `S` (body coordinates):
+    /// [`Joint::motion_subspace`] for a one-degree-of-freedom joint; for the
+    /// free-flyer `S = 1₆` in the velocity order `[v, ω]`, so columns 0–2 are
+    /// unit linear motions and 3–5 unit angular ones.
+    pub fn motion_column(&self, k: usize) -> Motion {
+        match self.kind {
+            JointKind::FreeFlyer => {
+                let mut e = Vector3::zeros();
+                e[k % 3] = 1.0;
+                if k < 3 {
+                    Motion::new(Vector3::zeros(), e)
+                } else {
+                    Motion::new(e, Vector3::zeros())
+                }
+            }
+            _ => self.motion_subspace(),
+        }
+    }
+}
+
+/// The rotation matrix of the quaternion `[qx, qy, qz, qw]` by the unit
+/// formula (`R = 1 + 2w[u]× + 2[u]×²`, written out as Eigen's
+/// `toRotationMatrix`), without normalising: the input is taken as given, as
+/// in Pinocchio. A quaternion of norm `s` gives `R` off the rotation group by
+/// `O(s² − 1)`; keep it unit with `integrate`. No branch, so generated code
+/// does the same.
+pub fn quaternion_to_rotation(quat: &[f64; 4]) -> Matrix3<f64> {
+    let [x, y, z, w] = *quat;
+    let (tx, ty, tz) = (2.0 * x, 2.0 * y, 2.0 * z);
+    let (twx, twy, twz) = (tx * w, ty * w, tz * w);
+    let (txx, txy, txz) = (tx * x, ty * x, tz * x);
+    let (tyy, tyz, tzz) = (ty * y, tz * y, tz * z);
+    Matrix3::new(
+        1.0 - (tyy + tzz),
+        txy - twz,
+        txz + twy,
+        txy + twz,
+        1.0 - (txx + tzz),
+        tyz - twx,
+        txz - twy,
+        tyz + twx,
+        1.0 - (txx + tyy),
+    )
 }
 
 /// Rotation by `angle` about the unit vector `axis`:

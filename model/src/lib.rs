@@ -60,8 +60,8 @@ mod urdf;
 pub use error::{ModelError, ModelErrorKind, ModelWarning};
 pub use inertia::Inertia;
 #[cfg(feature = "std")]
-pub use joint::{Joint, JointKind, Mimic, axis_angle};
+pub use joint::{Joint, JointKind, Mimic, axis_angle, quaternion_to_rotation};
 #[cfg(feature = "std")]
-pub use model::{LinkFrame, Model};
+pub use model::{Base, LinkFrame, Model};
 pub use spatial::{Force, Motion, SpatialInertia};
 pub use transform::RigidTransform;

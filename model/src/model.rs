@@ -10,15 +10,32 @@
 //!
 //! Coordinates are indexed separately, as in Pinocchio: joint `i` owns
 //! `q[idx_q..idx_q + nq]` and `v[idx_v..idx_v + nv]` (see [`crate::joint`]).
-//! Today every joint kind has `nq = nv = 1`, so the three indices coincide,
-//! but algorithms read a joint's coordinates through `idx_q`/`idx_v`.
+//! Every URDF joint kind has `nq = nv = 1`, so for a fixed base the three
+//! indices coincide; a floating base ([`Base::Floating`]) adds a free-flyer
+//! (`nq = 7`, `nv = 6`) as joint 0, and algorithms read a joint's
+//! coordinates through `idx_q`/`idx_v`.
 
 use std::collections::HashMap;
 use std::path::Path;
 
 use crate::error::{ModelError, ModelErrorKind, ModelWarning};
-use crate::joint::Joint;
+use crate::joint::{Joint, JointKind};
 use crate::transform::RigidTransform;
+/// What the root link is attached to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Base {
+    /// Bolted to the world: the root link is the frame of every pose and has
+    /// no coordinates.
+    #[default]
+    Fixed,
+    /// Free in space: a free-flyer joint ([`JointKind::FreeFlyer`], named
+    /// `root_joint` as in Pinocchio) moves the root link, which becomes body
+    /// 0 with the mass of the root link and of every link fixed to it. Poses
+    /// are then in the world frame, `q` starts with `[x y z, qx qy qz qw]`
+    /// and `v` with the base's spatial velocity in the base frame `[v, ω]`.
+    Floating,
+}
+
 /// Where a URDF link sits in the model: on which body, at which offset.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkFrame {
@@ -106,7 +123,65 @@ impl Model {
 
     /// Parses and validates URDF text; `source` names it in error messages.
     pub fn from_urdf_str(text: &str, source: &str) -> Result<Self, ModelError> {
-        crate::urdf::build_model(text, source)
+        crate::urdf::build_model_with(text, source, Base::Fixed)
+    }
+
+    /// [`Model::from_urdf_str`] with the given base: [`Base::Floating`] adds a
+    /// free-flyer at the root link.
+    pub fn from_urdf_str_with_base(
+        text: &str,
+        source: &str,
+        base: Base,
+    ) -> Result<Self, ModelError> {
+        crate::urdf::build_model_with(text, source, base)
+    }
+
+    /// [`Model::from_urdf_file`] with the given base.
+    pub fn from_urdf_file_with_base(
+        path: impl AsRef<Path>,
+        base: Base,
+    ) -> Result<Self, ModelError> {
+        let path = path.as_ref();
+        let source = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            ModelError::new(
+                &source,
+                "file",
+                ModelErrorKind::Io,
+                format!("cannot read: {e}"),
+            )
+        })?;
+        Self::from_urdf_str_with_base(&text, &source, base)
+    }
+
+    /// The base: floating when joint 0 is a free-flyer.
+    pub fn base(&self) -> Base {
+        match self.joints.first() {
+            Some(j) if j.kind == JointKind::FreeFlyer => Base::Floating,
+            _ => Base::Fixed,
+        }
+    }
+
+    /// True for a floating-base model ([`Base::Floating`]).
+    pub fn is_floating(&self) -> bool {
+        self.base() == Base::Floating
+    }
+
+    /// Total mass of the moving bodies (of the whole robot when floating).
+    pub fn total_mass(&self) -> f64 {
+        self.joints.iter().map(|j| j.inertia.mass).sum()
+    }
+
+    /// The neutral configuration (Pinocchio's `neutral`): zeros, with the
+    /// identity quaternion `[0, 0, 0, 1]` for a free-flyer.
+    pub fn neutral(&self) -> Vec<f64> {
+        let mut q = vec![0.0; self.nq()];
+        for j in &self.joints {
+            if j.kind == JointKind::FreeFlyer {
+                q[j.idx_q + 6] = 1.0;
+            }
+        }
+        q
     }
 
     /// The link called `name`.
@@ -198,14 +273,42 @@ impl Model {
         false
     }
 
-    /// Lower joint limits.
+    /// Lower joint limits, one per configuration coordinate (a free-flyer:
+    /// unbounded position, `-1` for the quaternion's components).
     pub fn q_min(&self) -> Vec<f64> {
-        self.independent_joints().map(|j| j.lower).collect()
+        self.independent_joints()
+            .flat_map(|j| match j.kind {
+                JointKind::FreeFlyer => vec![
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                    -1.0,
+                    -1.0,
+                    -1.0,
+                    -1.0,
+                ],
+                _ => vec![j.lower],
+            })
+            .collect()
     }
 
-    /// Upper joint limits.
+    /// Upper joint limits, one per configuration coordinate (a free-flyer:
+    /// unbounded position, `1` for the quaternion's components).
     pub fn q_max(&self) -> Vec<f64> {
-        self.independent_joints().map(|j| j.upper).collect()
+        self.independent_joints()
+            .flat_map(|j| match j.kind {
+                JointKind::FreeFlyer => vec![
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    1.0,
+                    1.0,
+                    1.0,
+                    1.0,
+                ],
+                _ => vec![j.upper],
+            })
+            .collect()
     }
 
     /// The joints with coordinates of their own (not mimic joints), in

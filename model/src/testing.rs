@@ -204,6 +204,49 @@ pub fn random_model<R: Rng + ?Sized>(rng: &mut R, spec: &RandomRobotSpec) -> Mod
         .unwrap_or_else(|e| panic!("random URDF does not load: {e}\n{urdf}"))
 }
 
+/// [`random_urdf`], loaded with a floating base ([`crate::Base::Floating`]):
+/// the random tree on a free-flyer, the root link (with its mass) body 0.
+///
+/// # Panics
+/// As [`random_model`].
+pub fn random_floating_model<R: Rng + ?Sized>(rng: &mut R, spec: &RandomRobotSpec) -> Model {
+    let urdf = random_urdf(rng, spec);
+    Model::from_urdf_str_with_base(&urdf, "<random>", crate::Base::Floating)
+        .unwrap_or_else(|e| panic!("random URDF does not load: {e}\n{urdf}"))
+}
+
+/// A random configuration of `model` (length `nq`): joint coordinates uniform
+/// in `[−half_width, half_width]`; for a free-flyer, a position in the same
+/// range and a uniformly random unit quaternion (a normalised Gaussian 4-vector).
+pub fn random_configuration<R: Rng + ?Sized>(
+    rng: &mut R,
+    model: &Model,
+    half_width: f64,
+) -> Vec<f64> {
+    let mut q: Vec<f64> = (0..model.nq())
+        .map(|_| rng.random_range(-half_width..=half_width))
+        .collect();
+    for j in &model.joints {
+        if j.kind == crate::JointKind::FreeFlyer {
+            // Box–Muller: four standard normals, so the direction is uniform on S³.
+            let mut quat = [0.0; 4];
+            for pair in quat.chunks_mut(2) {
+                let u1: f64 = rng.random_range(f64::EPSILON..1.0);
+                let u2: f64 = rng.random_range(0.0..1.0);
+                let r = (-2.0 * u1.ln()).sqrt();
+                let t = 2.0 * PI * u2;
+                pair[0] = r * t.cos();
+                pair[1] = r * t.sin();
+            }
+            let n = quat.iter().map(|x| x * x).sum::<f64>().sqrt();
+            for (k, x) in quat.iter().enumerate() {
+                q[j.idx_q + 3 + k] = x / n;
+            }
+        }
+    }
+    q
+}
+
 /// A vector with entries uniform in `[−half_width, half_width]`.
 pub fn random_vector<R: Rng + ?Sized, const N: usize>(
     rng: &mut R,

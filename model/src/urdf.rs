@@ -15,7 +15,7 @@ use quick_xml::events::{BytesStart, Event};
 use crate::error::{ModelError, ModelErrorKind as K, ModelWarning};
 use crate::inertia::Inertia;
 use crate::joint::{Joint, JointKind};
-use crate::model::{LinkFrame, Model};
+use crate::model::{Base, LinkFrame, Model};
 use crate::transform::RigidTransform;
 
 /// Deepest element nesting accepted; URDF needs 5 (`robot/link/visual/geometry/mesh`).
@@ -710,7 +710,16 @@ fn kinematic_text(text: &str) -> String {
 }
 
 /// Parses, validates and flattens a URDF document.
+#[cfg(test)]
 pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError> {
+    build_model_with(text, source, Base::Fixed)
+}
+
+/// The name of the free-flyer joint a floating base adds (Pinocchio's).
+pub const FREE_FLYER_NAME: &str = "root_joint";
+
+/// Parses and validates URDF text into a model with the given base.
+pub(crate) fn build_model_with(text: &str, source: &str, base: Base) -> Result<Model, ModelError> {
     let err =
         |element: String, kind, problem: String| ModelError::new(source, element, kind, problem);
 
@@ -917,7 +926,40 @@ pub(crate) fn build_model(text: &str, source: &str) -> Result<Model, ModelError>
         RigidTransform,
         Option<&'a urdf_rs::Joint>,
     );
-    let mut stack: Vec<Entry> = vec![(root, None, RigidTransform::identity(), None)];
+    // A floating base is body 0, moved by a free-flyer from the world: the
+    // root link and the links fixed to it become that body, with their mass.
+    let root_body = match base {
+        Base::Fixed => None,
+        Base::Floating => {
+            if let Some(j) = robot.joints.iter().find(|j| j.name == FREE_FLYER_NAME) {
+                return Err(err(
+                    joint_el(&j.name),
+                    K::UnsupportedJoint,
+                    format!(
+                        "is called \"{FREE_FLYER_NAME}\", the name of the free-flyer joint a floating base adds; rename it"
+                    ),
+                ));
+            }
+            model.joints.push(Joint {
+                name: FREE_FLYER_NAME.to_string(),
+                kind: JointKind::FreeFlyer,
+                parent: None,
+                idx_q: 0,
+                idx_v: 0,
+                origin: RigidTransform::identity(),
+                axis: Vector3::zeros(),
+                lower: f64::NEG_INFINITY,
+                upper: f64::INFINITY,
+                velocity_limit: f64::INFINITY,
+                effort_limit: f64::INFINITY,
+                child_link: root.to_string(),
+                inertia: crate::Inertia::zero(),
+                mimic: None,
+            });
+            Some(0)
+        }
+    };
+    let mut stack: Vec<Entry> = vec![(root, root_body, RigidTransform::identity(), None)];
     while let Some((link, parent_body, origin, via)) = stack.pop() {
         let (body, offset) = match via {
             None => (parent_body, origin),
@@ -1012,6 +1054,15 @@ fn coordinates(
                     format!(
                         "mimic joints {} follow each other in a cycle, so none has a value",
                         cycle.join(" → ")
+                    ),
+                ));
+            }
+            if source == FREE_FLYER_NAME && model.joints[0].kind == JointKind::FreeFlyer {
+                return Err((
+                    joint.name.clone(),
+                    K::Mimic,
+                    format!(
+                        "mimics \"{FREE_FLYER_NAME}\", the floating base, which has no single position to follow"
                     ),
                 ));
             }

@@ -24,12 +24,14 @@
 //! - `std` (default): the [`Model`] and URDF loading (symdyn-model's `std`),
 //!   [`GenericRobot`] and the generic algorithms over a model
 //!   ([`kinematics`], [`rnea`], [`crba`], [`coriolis`], [`forward_dynamics`],
-//!   [`energy`]).
+//!   [`energy`]), and [`floating`], the same algorithms for any joint sizes:
+//!   the floating-base reference.
 //! - `alloc` (implied by `std`): what needs a heap, [`trajectory::JointPath`]
 //!   and [`trajectory::solve_path`], [`simulate::Simulator::record`].
 //!
 //! Without them (`default-features = false`) the crate is `#![no_std]` and
-//! needs nothing but `core`: the robot traits, [`impl_generated_robot!`], IK
+//! needs nothing but `core`: the robot traits, the floating-base manifold
+//! ([`free_flyer`]: `integrate`, `difference`), [`impl_generated_robot!`], IK
 //! ([`ik`], [`so3`]), controllers ([`control`]), the integrators
 //! ([`simulate`]) and the Cartesian paths of [`trajectory`] run on generated
 //! robots in firmware (`examples/user-crate` is such a crate).
@@ -48,7 +50,10 @@ pub mod crba;
 #[cfg(feature = "std")]
 pub mod energy;
 #[cfg(feature = "std")]
+pub mod floating;
+#[cfg(feature = "std")]
 pub mod forward_dynamics;
+pub mod free_flyer;
 #[cfg(feature = "std")]
 pub mod generic;
 #[cfg(feature = "std")]
@@ -90,6 +95,6 @@ pub use ik::{IkError, IkSolution, IkSolver};
 #[cfg(feature = "std")]
 pub use rnea::{generalized_gravity, nonlinear_effects, rnea};
 pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
-pub use symdyn_model::{Force, Inertia, Motion, RigidTransform, SpatialInertia};
 #[cfg(feature = "std")]
-pub use symdyn_model::{Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind};
+pub use symdyn_model::{Base, Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind};
+pub use symdyn_model::{Force, Inertia, Motion, RigidTransform, SpatialInertia};

@@ -1,0 +1,398 @@
+//! The generic algorithms for models whose joints have any `nq`, `nv`: the
+//! floating-base reference (a free-flyer root, `NQ = NV + 1`) that the
+//! generated floating-base code is checked against.
+//!
+//! Everything is indexed by body, each joint reading its coordinates through
+//! `idx_q`/`idx_v` and its motion subspace column by column
+//! ([`Joint::motion_column`]), so the same loops serve a fixed base
+//! (`NQ = NV`) and a free-flyer. Conventions: see [`crate::free_flyer`];
+//! gravity is in the world frame; poses and Jacobians are in the world frame
+//! (the root link's frame for a fixed base).
+//!
+//! Body arrays are sized `NV` (a model without mimic joints has at most one
+//! body per velocity coordinate), so nothing allocates.
+//!
+//! # Panics
+//! Every function panics if `model.nq() != NQ` or `model.nv() != NV`, or if
+//! the model has mimic joints (generated code handles those).
+
+use nalgebra::{Cholesky, SMatrix, SVector, Vector3};
+
+use crate::forward_dynamics::ForwardDynamicsError;
+use symdyn_model::{Force, Joint, LinkFrame, Model, Motion, RigidTransform, SpatialInertia};
+
+/// `NV`-vector.
+pub type VelocityVector<const NV: usize> = SVector<f64, NV>;
+/// `NV × NV` matrix.
+pub type VelocityMatrix<const NV: usize> = SMatrix<f64, NV, NV>;
+
+fn check<const NQ: usize, const NV: usize>(model: &Model) {
+    assert_eq!(model.nq(), NQ, "model nq does not match NQ");
+    assert_eq!(model.nv(), NV, "model nv does not match NV");
+    assert!(
+        model.mimic_joints().next().is_none(),
+        "the generic algorithms model independent joints only"
+    );
+}
+
+/// `S v_j`: the joint's velocity from a velocity-sized vector.
+fn joint_motion<const NV: usize>(joint: &Joint, x: &VelocityVector<NV>) -> Motion {
+    joint
+        .v_range()
+        .enumerate()
+        .fold(Motion::zero(), |m, (k, i)| {
+            m + joint.motion_column(k) * x[i]
+        })
+}
+
+/// Parent → body transforms at `q`.
+fn local_transforms<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> [RigidTransform; NV] {
+    let mut x = [RigidTransform::identity(); NV];
+    for (i, joint) in model.joints.iter().enumerate() {
+        x[i] = joint.transform(q.as_slice());
+    }
+    x
+}
+
+/// World pose of every body at `q` (entries past `model.bodies()` are identity).
+pub fn body_poses<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> [RigidTransform; NV] {
+    check::<NQ, NV>(model);
+    let local = local_transforms::<NQ, NV>(model, q);
+    let mut poses = [RigidTransform::identity(); NV];
+    for (i, joint) in model.joints.iter().enumerate() {
+        poses[i] = match joint.parent {
+            Some(p) => poses[p].compose(&local[i]),
+            None => local[i],
+        };
+    }
+    poses
+}
+
+/// Spatial velocity of every body, body coordinates.
+pub fn body_velocities<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> [Motion; NV] {
+    check::<NQ, NV>(model);
+    let x = local_transforms::<NQ, NV>(model, q);
+    let mut vel = [Motion::zero(); NV];
+    for (i, joint) in model.joints.iter().enumerate() {
+        let v_parent = match joint.parent {
+            Some(p) => x[i].inv_act_motion(&vel[p]),
+            None => Motion::zero(),
+        };
+        vel[i] = v_parent + joint_motion(joint, v);
+    }
+    vel
+}
+
+/// World pose of `link` at `q`.
+pub fn fk<const NQ: usize, const NV: usize>(
+    model: &Model,
+    link: &LinkFrame,
+    q: &SVector<f64, NQ>,
+) -> RigidTransform {
+    match link.body {
+        Some(b) => body_poses::<NQ, NV>(model, q)[b].compose(&link.offset),
+        None => link.offset,
+    }
+}
+
+/// Pose of `link` and its `6 × NV` geometric Jacobian (rows `vx vy vz wx wy
+/// wz`, world axes, at the link origin): `J v` is the link's velocity for the
+/// velocity `v`. Each supporting joint's motion columns, in world axes, the
+/// linear part moved to the link origin.
+pub fn fk_jacobian<const NQ: usize, const NV: usize>(
+    model: &Model,
+    link: &LinkFrame,
+    q: &SVector<f64, NQ>,
+) -> (RigidTransform, SMatrix<f64, 6, NV>) {
+    let mut jac = SMatrix::<f64, 6, NV>::zeros();
+    let Some(b) = link.body else {
+        check::<NQ, NV>(model);
+        return (link.offset, jac);
+    };
+    let poses = body_poses::<NQ, NV>(model, q);
+    let tip = poses[b].compose(&link.offset);
+    let mut cur = Some(b);
+    while let Some(j) = cur {
+        let joint = &model.joints[j];
+        for (k, col) in joint.v_range().enumerate() {
+            let s = joint.motion_column(k);
+            let w = poses[j].rotation * s.angular;
+            let lin =
+                poses[j].rotation * s.linear + w.cross(&(tip.translation - poses[j].translation));
+            jac.fixed_view_mut::<3, 1>(0, col).copy_from(&lin);
+            jac.fixed_view_mut::<3, 1>(3, col).copy_from(&w);
+        }
+        cur = joint.parent;
+    }
+    (tip, jac)
+}
+
+/// Inverse dynamics `τ = M(q) v̇ + C(q, v) v + g(q)` by recursive
+/// Newton–Euler (Featherstone, RBDA §5.3), body coordinates. `gravity` is in
+/// the world frame (the root's parent) and enters as the fictitious
+/// acceleration `−g` of the world. For a free-flyer, `τ[0..6]` is the wrench
+/// on the base in the base frame, force first.
+pub fn rnea<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+    a: &VelocityVector<NV>,
+) -> VelocityVector<NV> {
+    check::<NQ, NV>(model);
+    let x = local_transforms::<NQ, NV>(model, q);
+    let world_acceleration = Motion::new(Vector3::zeros(), -gravity);
+    let mut vel = [Motion::zero(); NV];
+    let mut acc = [Motion::zero(); NV];
+    let mut f = [Force::zero(); NV];
+    for (i, joint) in model.joints.iter().enumerate() {
+        let (v_parent, a_parent) = match joint.parent {
+            Some(p) => (vel[p], acc[p]),
+            None => (Motion::zero(), world_acceleration),
+        };
+        let vj = joint_motion(joint, v);
+        vel[i] = x[i].inv_act_motion(&v_parent) + vj;
+        // S is constant in body coordinates: d/dt (S v_j) = S a_j + v × S v_j.
+        acc[i] = x[i].inv_act_motion(&a_parent) + joint_motion(joint, a) + vel[i].cross(&vj);
+        let inertia = SpatialInertia::from(&joint.inertia);
+        f[i] = inertia * acc[i] + vel[i].cross_force(&(inertia * vel[i]));
+    }
+    let mut tau = VelocityVector::<NV>::zeros();
+    for (i, joint) in model.joints.iter().enumerate().rev() {
+        for (k, col) in joint.v_range().enumerate() {
+            tau[col] = joint.motion_column(k).dot(&f[i]);
+        }
+        if let Some(p) = joint.parent {
+            let to_parent = x[i].act_force(&f[i]);
+            f[p] += to_parent;
+        }
+    }
+    tau
+}
+
+/// `C(q, v) v + g(q) = RNE(q, v, 0)`.
+pub fn nonlinear_effects<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> VelocityVector<NV> {
+    rnea(model, gravity, q, v, &VelocityVector::<NV>::zeros())
+}
+
+/// `g(q) = RNE(q, 0, 0)`.
+pub fn generalized_gravity<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &SVector<f64, NQ>,
+) -> VelocityVector<NV> {
+    let zero = VelocityVector::<NV>::zeros();
+    rnea(model, gravity, q, &zero, &zero)
+}
+
+/// Composite inertias (each body's subtree, body coordinates) and the local
+/// transforms they were folded with.
+fn composite_inertias<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> ([SpatialInertia; NV], [RigidTransform; NV]) {
+    let x = local_transforms::<NQ, NV>(model, q);
+    let mut composite = [SpatialInertia::zero(); NV];
+    for (i, joint) in model.joints.iter().enumerate() {
+        composite[i] = SpatialInertia::from(&joint.inertia);
+    }
+    for (i, joint) in model.joints.iter().enumerate().rev() {
+        if let Some(p) = joint.parent {
+            let moved = x[i].act_inertia(&composite[i]);
+            composite[p] += moved;
+        }
+    }
+    (composite, x)
+}
+
+/// The mass matrix `M(q)` (`NV × NV`) by the composite-rigid-body algorithm
+/// (RBDA §6.2), column by column of each joint's motion subspace: for a
+/// free-flyer the top-left 6×6 block is the whole robot's composite inertia
+/// in the base frame, in the order `[v, ω]`.
+pub fn crba<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> VelocityMatrix<NV> {
+    check::<NQ, NV>(model);
+    let (composite, x) = composite_inertias::<NQ, NV>(model, q);
+    let mut m = VelocityMatrix::<NV>::zeros();
+    for (i, joint) in model.joints.iter().enumerate() {
+        for (k, ci) in joint.v_range().enumerate() {
+            let mut f = composite[i] * joint.motion_column(k);
+            let mut j = i;
+            loop {
+                let joint_j = &model.joints[j];
+                for (l, cj) in joint_j.v_range().enumerate() {
+                    let mij = joint_j.motion_column(l).dot(&f);
+                    m[(cj, ci)] = mij;
+                    m[(ci, cj)] = mij;
+                }
+                let Some(p) = joint_j.parent else { break };
+                f = x[j].act_force(&f);
+                j = p;
+            }
+        }
+    }
+    m
+}
+
+/// Forward dynamics `v̇ = M⁻¹ (τ − C v − g)` by CRBA, RNE and Cholesky; for a
+/// free-flyer with `τ[0..6] = 0`, free flight. Fails when `M` is not
+/// positive definite (a joint that moves no mass).
+pub fn forward_dynamics<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+    tau: &VelocityVector<NV>,
+) -> Result<VelocityVector<NV>, ForwardDynamicsError> {
+    let m = crba::<NQ, NV>(model, q);
+    let rhs = tau - nonlinear_effects(model, gravity, q, v);
+    let max_diag = (0..NV).fold(0.0f64, |a, k| a.max(m[(k, k)]));
+    let tolerance = NV as f64 * f64::EPSILON * max_diag;
+    match Cholesky::new(m) {
+        Some(c) => {
+            let l = c.l_dirty();
+            if let Some(joint) = (0..NV).find(|&k| !(l[(k, k)] * l[(k, k)] > tolerance)) {
+                return Err(ForwardDynamicsError::SingularMassMatrix {
+                    joint,
+                    pivot: l[(joint, joint)] * l[(joint, joint)],
+                    tolerance,
+                });
+            }
+            Ok(c.solve(&rhs))
+        }
+        None => Err(ForwardDynamicsError::SingularMassMatrix {
+            joint: 0,
+            pivot: f64::NAN,
+            tolerance,
+        }),
+    }
+}
+
+/// Kinetic energy `½ Σ_b v_bᵀ I_b v_b` from the bodies' velocities (equals `½ vᵀ M v`).
+pub fn kinetic_energy<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> f64 {
+    let vel = body_velocities::<NQ, NV>(model, q, v);
+    model
+        .joints
+        .iter()
+        .zip(vel.iter())
+        .map(|(j, vb)| SpatialInertia::from(&j.inertia).kinetic_energy(vb))
+        .sum()
+}
+
+/// Potential energy `−Σ_b m_b gᵀ c_b`, `c_b` in the world frame.
+pub fn potential_energy<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &SVector<f64, NQ>,
+) -> f64 {
+    let poses = body_poses::<NQ, NV>(model, q);
+    model
+        .joints
+        .iter()
+        .zip(poses.iter())
+        .map(|(j, pose)| -j.inertia.mass * gravity.dot(&pose.transform_point(&j.inertia.com)))
+        .sum()
+}
+
+/// The centre of mass of the moving bodies in the world frame (the origin
+/// for a massless model).
+pub fn center_of_mass<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> Vector3<f64> {
+    let poses = body_poses::<NQ, NV>(model, q);
+    let (mut m, mut mc) = (0.0, Vector3::zeros());
+    for (j, pose) in model.joints.iter().zip(poses.iter()) {
+        m += j.inertia.mass;
+        mc += pose.transform_point(&j.inertia.com) * j.inertia.mass;
+    }
+    if m > 0.0 { mc / m } else { Vector3::zeros() }
+}
+
+/// The centroidal momentum `h_G = [linear; angular about the CoM]`, world
+/// axes (Pinocchio's `computeCentroidalMomentum`, linear first), summed body
+/// by body: `Σ_b ᴳX*_b I_b v_b`.
+pub fn centroidal_momentum<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> SVector<f64, 6> {
+    let poses = body_poses::<NQ, NV>(model, q);
+    let vel = body_velocities::<NQ, NV>(model, q, v);
+    let com = center_of_mass::<NQ, NV>(model, q);
+    let mut h = Force::zero();
+    for (i, joint) in model.joints.iter().enumerate() {
+        let hb = SpatialInertia::from(&joint.inertia) * vel[i];
+        // Body frame → a frame at the CoM with world axes.
+        let to_g = RigidTransform {
+            rotation: poses[i].rotation,
+            translation: poses[i].translation - com,
+        };
+        h += to_g.act_force(&hb);
+    }
+    SVector::<f64, 6>::from([
+        h.linear.x,
+        h.linear.y,
+        h.linear.z,
+        h.angular.x,
+        h.angular.y,
+        h.angular.z,
+    ])
+}
+
+/// The centroidal momentum matrix `A_G(q)` (Orin & Goswami), `6 × NV`, with
+/// `h_G = A_G v` in the layout of [`centroidal_momentum`]: column block of
+/// joint `j` is `ᴳX*_j I^c_j S_j`, the momentum of its subtree's composite
+/// inertia moved to the CoM, one CRBA-like pass.
+pub fn centroidal_momentum_matrix<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> SMatrix<f64, 6, NV> {
+    check::<NQ, NV>(model);
+    let poses = body_poses::<NQ, NV>(model, q);
+    let com = center_of_mass::<NQ, NV>(model, q);
+    let (composite, _) = composite_inertias::<NQ, NV>(model, q);
+    let mut a = SMatrix::<f64, 6, NV>::zeros();
+    for (j, joint) in model.joints.iter().enumerate() {
+        let to_g = RigidTransform {
+            rotation: poses[j].rotation,
+            translation: poses[j].translation - com,
+        };
+        for (k, col) in joint.v_range().enumerate() {
+            let h = to_g.act_force(&(composite[j] * joint.motion_column(k)));
+            let c = [
+                h.linear.x,
+                h.linear.y,
+                h.linear.z,
+                h.angular.x,
+                h.angular.y,
+                h.angular.z,
+            ];
+            for (r, x) in c.into_iter().enumerate() {
+                a[(r, col)] = x;
+            }
+        }
+    }
+    a
+}
