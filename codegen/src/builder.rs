@@ -168,6 +168,13 @@ impl Builder {
         self
     }
 
+    /// Generate for a floating base (a free-flyer at the root link; see
+    /// [`Options::floating_base`]); default false.
+    pub fn floating_base(mut self, yes: bool) -> Self {
+        self.options.floating_base = yes;
+        self
+    }
+
     /// Refuse a URDF that loads only with warnings (a non-physical inertia,
     /// a `<mimic>` in a fixed joint); default false: warn and generate.
     pub fn strict(mut self, yes: bool) -> Self {
@@ -193,6 +200,15 @@ impl Builder {
         self
     }
 
+    /// The base the URDF is loaded with.
+    fn base(&self) -> symdyn_model::Base {
+        if self.options.floating_base {
+            symdyn_model::Base::Floating
+        } else {
+            symdyn_model::Base::Fixed
+        }
+    }
+
     /// The generation options as configured.
     pub fn options(&self) -> &Options {
         &self.options
@@ -211,7 +227,7 @@ impl Builder {
                 "must be at least 1 (it is the largest function body before splitting)".into(),
             ));
         }
-        let model = Model::from_urdf_file(&self.urdf).map_err(|mut e| {
+        let model = Model::from_urdf_file_with_base(&self.urdf, self.base()).map_err(|mut e| {
             e.problem = builder_language(&e.problem);
             e
         })?;
@@ -242,7 +258,7 @@ impl Builder {
                     .unwrap_or_default(),
             ),
         };
-        let model = Model::from_urdf_file(&self.urdf)?;
+        let model = Model::from_urdf_file_with_base(&self.urdf, self.base())?;
         // A build script's warnings reach the user through cargo.
         for w in model.warnings() {
             println!("cargo:warning={w}");

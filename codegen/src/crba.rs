@@ -30,6 +30,10 @@ pub fn mass_matrix(sm: &mut SymModel) -> Vec<Vec<Id>> {
     for i in 0..bodies {
         let joint_i = SymJoint::new(&model.joints[i]);
         let g = &mut sm.g;
+        if joint_i.is_free_flyer() {
+            free_flyer_block(g, &joint_i, &composite[i], &mut m);
+            continue;
+        }
         let mut f = joint_i.inertia_times_subspace(g, &composite[i]);
         let (vi, ai) = joint_i.driver();
         let s = joint_i.motion_subspace(g);
@@ -42,6 +46,18 @@ pub fn mass_matrix(sm: &mut SymModel) -> Vec<Vec<Id>> {
             f = sm.local[j].act_force(g, &f);
             j = p;
             let joint_j = SymJoint::new(&model.joints[j]);
+            if joint_j.is_free_flyer() {
+                // The base's rows: the force reaching the base, [f, n], times
+                // the mimic factor of the column.
+                let k = joint_j.joint.idx_v;
+                let ai_c = g.constant(ai);
+                for (r, x) in SymJoint::free_components(&f).into_iter().enumerate() {
+                    let e = g.mul(ai_c, x);
+                    m[k + r][vi] = g.add(m[k + r][vi], e);
+                    m[vi][k + r] = m[k + r][vi];
+                }
+                continue;
+            }
             let s = joint_j.motion_subspace(g);
             let e = s.dot(g, &f);
             let (vj, aj) = joint_j.driver();
@@ -53,4 +69,23 @@ pub fn mass_matrix(sm: &mut SymModel) -> Vec<Vec<Id>> {
         }
     }
     m
+}
+
+/// The floating base's 6×6 block: the whole robot's composite inertia in
+/// the base frame, rows and columns in the velocity order `[v, ω]`
+/// (`[[m 1, −[h]×], [[h]×, I_o]]` up to the sign conventions of `h = m c`).
+fn free_flyer_block(
+    g: &mut crate::expr::Graph,
+    joint: &SymJoint,
+    composite: &SymInertia,
+    m: &mut [Vec<Id>],
+) {
+    let k = joint.joint.idx_v;
+    let columns = SymJoint::free_columns(g);
+    for (c, s) in columns.iter().enumerate() {
+        let f = composite.mul_motion(g, s);
+        for (r, x) in SymJoint::free_components(&f).into_iter().enumerate() {
+            m[k + r][k + c] = x;
+        }
+    }
 }

@@ -382,6 +382,8 @@ pub fn emit_function(
     sizes: &Sizes,
     opts: &EmitOptions,
 ) -> (Vec<syn::Item>, FnStats) {
+    // How `Nq`/`Nv` are spelled (`sizes` is shadowed by the shapes below).
+    let dims = *sizes;
     let live = g.live(&spec.outputs);
     let ops = g.op_count(&spec.outputs);
     let stmts: Vec<Id> = (0..g.len())
@@ -436,13 +438,13 @@ pub fn emit_function(
             } else {
                 format_ident!("_{}", a.name())
             };
-            let len = a.len().tokens();
+            let len = a.len().tokens_in(&dims);
             quote!(#n: &[f64; #len])
         })
         .collect();
     let array_ty = |shape: &[Dim]| {
         shape.iter().rev().fold(quote!(f64), |inner, d| {
-            let d = d.tokens();
+            let d = d.tokens_in(&dims);
             quote!([#inner; #d])
         })
     };
@@ -572,15 +574,15 @@ pub fn emit_function(
         .iter()
         .map(|&a| {
             let n = a.ident();
-            let len = a.len().tokens();
+            let len = a.len().tokens_in(&dims);
             quote!(#n: &[f64; #len])
         })
         .collect();
     let call_args: Vec<Ident> = spec.args.iter().map(|&a| a.ident()).collect();
     let nq_len = match n_slots_trig - nq {
-        0 => Dim::Nq.tokens(),
+        0 => Dim::Nq.tokens_in(&dims),
         extra => {
-            let nq = Dim::Nq.tokens();
+            let nq = Dim::Nq.tokens_in(&dims);
             let extra = Literal::usize_unsuffixed(extra);
             quote!(#nq + #extra)
         }

@@ -22,6 +22,9 @@ pub enum GenerateErrorKind {
     /// A joint moves no mass and no inertia about its axis, so the mass
     /// matrix is singular and forward dynamics cannot be generated.
     SingularMassMatrix,
+    /// Options that do not go together, or with the model (a floating base
+    /// asked of a model loaded with a fixed one, and the reverse).
+    Unsupported,
     /// A bug in the generator (the emitted module does not parse).
     Internal,
 }

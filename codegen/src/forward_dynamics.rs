@@ -113,16 +113,21 @@ pub struct Indefinite {
 pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indefinite> {
     let n = sm.model.nv();
     let flat: Vec<Id> = m.iter().flatten().copied().collect();
-    let ranges: Vec<(f64, f64)> = sm
+    // Per independent joint: its coordinate range, or None for a free-flyer,
+    // which sits at the neutral pose (M does not depend on the base pose).
+    let ranges: Vec<Option<(f64, f64)>> = sm
         .model
         .independent_joints()
         .map(|j| {
+            if j.kind == symdyn_model::JointKind::FreeFlyer {
+                return None;
+            }
             let bound = if j.kind.is_rotational() {
                 core::f64::consts::PI
             } else {
                 0.5
             };
-            (j.lower.max(-bound), j.upper.min(bound))
+            Some((j.lower.max(-bound), j.upper.min(bound)))
         })
         .collect();
     for sample in 0..4 {
@@ -130,17 +135,20 @@ pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indef
         let q: Vec<f64> = ranges
             .iter()
             .enumerate()
-            .map(|(k, &(lo, hi))| {
+            .flat_map(|(k, range)| {
+                let Some((lo, hi)) = *range else {
+                    return vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+                };
                 let t = if sample == 0 {
                     0.5
                 } else {
                     (0.5 + 0.5 * ((k as f64 + 1.0) * 1.618 * sample as f64).sin()).clamp(0.0, 1.0)
                 };
-                if sample == 0 && lo <= 0.0 && hi >= 0.0 {
+                vec![if sample == 0 && lo <= 0.0 && hi >= 0.0 {
                     0.0
                 } else {
                     lo + t * (hi - lo)
-                }
+                }]
             })
             .collect();
         let values = sm.g.eval(&flat, |input| q[input.index as usize]);

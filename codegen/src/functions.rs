@@ -400,6 +400,23 @@ functions! {
         ],
         build: build_forward_dynamics_with,
     },
+    /// `centroidal_momentum_matrix` (floating base only).
+    CentroidalMomentumMatrix => {
+        name: "centroidal_momentum_matrix",
+        scope: Scope::Robot,
+        needs: Needs::Dynamics,
+        args: Q,
+        shape: &[&[Dim::Lit(6), Dim::Nv]],
+        doc: &[
+            " Centroidal momentum matrix `A_G(q)` (Orin & Goswami): `h_G = A_G v` is the",
+            " linear momentum and the angular momentum about the centre of mass, world axes,",
+            " `[px py pz, kx ky kz]`. From the base rows of `M`, moved to the CoM.",
+        ],
+        build: |l, _| {
+            let m = l.mass_matrix();
+            Ok(crate::centroidal::centroidal_momentum_matrix(&mut l.sm, &m))
+        },
+    },
 }
 
 impl Function {

@@ -64,7 +64,33 @@ pub struct Options {
     /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
     /// generating from the values as given.
     pub strict: bool,
+    /// Generate for a floating base: the model must have been loaded with
+    /// [`symdyn_model::Base::Floating`] (a free-flyer at the root link). Then
+    /// `q` is `[x y z, qx qy qz qw, joints…]` (length `NQ`), `v` the base's
+    /// spatial velocity in the base frame, linear first, then the joints'
+    /// (length `NV`); poses and Jacobians are in the world frame, gravity too.
+    /// The functions are those of [`FLOATING_BASE_FUNCTIONS`], plus
+    /// `centroidal_momentum_matrix`.
+    pub floating_base: bool,
 }
+
+/// The functions of the table that a floating base gets (the others assume
+/// `q̇ = v`, which a quaternion breaks, or are not written for it yet).
+pub const FLOATING_BASE_FUNCTIONS: &[Function] = &[
+    Function::Fk,
+    Function::Jacobian,
+    Function::FkJacobian,
+    Function::MassMatrix,
+    Function::Gravity,
+    Function::InverseDynamics,
+    Function::ForwardDynamics,
+    Function::KineticEnergy,
+    Function::PotentialEnergy,
+    Function::CentroidalMomentumMatrix,
+];
+
+/// Functions of the table only a floating base gets.
+const FLOATING_BASE_ONLY: &[Function] = &[Function::CentroidalMomentumMatrix];
 
 /// How `coriolis_matrix` is built; both give the Christoffel-consistent `C`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -93,6 +119,7 @@ impl Default for Options {
             strict: false,
             parameters: false,
             derivatives: false,
+            floating_base: false,
         }
     }
 }
@@ -263,6 +290,30 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
         );
         return Err(e);
     }
+    if opts.floating_base != model.is_floating() {
+        let problem = if opts.floating_base {
+            "was loaded with a fixed base, but a floating base was asked for: load it with Model::from_urdf_file_with_base(path, Base::Floating), which adds the free-flyer at the root link"
+        } else {
+            "was loaded with a floating base (a free-flyer at the root link), but Options::floating_base is off: set it, or load the model with a fixed base"
+        };
+        return Err(GenerateError::new(
+            &model.source,
+            "robot",
+            GenerateErrorKind::Unsupported,
+            problem,
+        ));
+    }
+    if opts.floating_base && (opts.parameters || opts.derivatives) {
+        return Err(GenerateError::new(
+            &model.source,
+            "option floating_base",
+            GenerateErrorKind::Unsupported,
+            format!(
+                "cannot be combined with {}: the parametric family and the derivatives are generated for a fixed base only",
+                if opts.parameters { "parameters" } else { "derivatives" }
+            ),
+        ));
+    }
     let n = model.dof();
     if n == 0 {
         return Err(GenerateError::new(
@@ -361,6 +412,13 @@ pub fn lower_with<'m>(
     let table = Function::ALL
         .iter()
         .filter(|f| !opts.skip.contains(f))
+        .filter(|f| {
+            if opts.floating_base {
+                FLOATING_BASE_FUNCTIONS.contains(f)
+            } else {
+                !FLOATING_BASE_ONLY.contains(f)
+            }
+        })
         .map(|f| f.def());
     let defs: Vec<&FunctionDef> = table
         .chain(extra)
@@ -477,7 +535,12 @@ pub fn generate_with(
         stats.push(s);
     }
 
-    let mut constants = constants(
+    let make_constants = if model.is_floating() {
+        floating_constants
+    } else {
+        constants
+    };
+    let mut constants = make_constants(
         model,
         &tips.iter().map(|t| t.link.as_str()).collect::<Vec<_>>(),
         &opts.gravity,
@@ -578,6 +641,71 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
     }
 }
 
+/// The constants of a floating-base module: `NQ`, `NV`, and the joints'
+/// (the URDF's moving joints, without the free-flyer) names and limits.
+fn floating_constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
+    let joints: Vec<&symdyn_model::Joint> = model
+        .independent_joints()
+        .filter(|j| j.kind != symdyn_model::JointKind::FreeFlyer)
+        .collect();
+    let nq = Literal::usize_unsuffixed(model.nq());
+    let nv = Literal::usize_unsuffixed(model.nv());
+    let nj = Literal::usize_unsuffixed(joints.len());
+    let names: Vec<Literal> = joints.iter().map(|j| Literal::string(&j.name)).collect();
+    let kinds: Vec<Literal> = joints
+        .iter()
+        .map(|j| Literal::string(j.kind.as_str()))
+        .collect();
+    let q_min = f64_array(joints.iter().map(|j| j.lower));
+    let q_max = f64_array(joints.iter().map(|j| j.upper));
+    let vel = f64_array(joints.iter().map(|j| j.velocity_limit));
+    let eff = f64_array(joints.iter().map(|j| j.effort_limit));
+    let mimic = mimic_table(model);
+    let grav = f64_array(gravity.iter().copied());
+    let robot = Literal::string(&model.name);
+    let mass = f64_lit(model.total_mass());
+    let tip_lits: Vec<Literal> = tips.iter().map(|t| Literal::string(t)).collect();
+    let ntips = Literal::usize_unsuffixed(tips.len());
+    let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery)]);
+    quote! {
+        /// The URDF robot name.
+        pub const ROBOT_NAME: &str = #robot;
+        /// Length of the configuration `q`: `[x y z, qx qy qz qw]` of the base (world
+        /// frame, unit quaternion), then one coordinate per joint.
+        pub const NQ: usize = #nq;
+        /// Length of velocities, accelerations and generalised forces: the base's
+        /// spatial velocity in the base frame `[vx vy vz, wx wy wz]`, then the joints'.
+        pub const NV: usize = #nv;
+        /// Joints with a coordinate of their own (the base not counted): `q[7 + k]`, `v[6 + k]`.
+        pub const JOINTS: usize = #nj;
+        /// Joint names in model order (depth-first from the root, URDF child order).
+        pub const JOINT_NAMES: [&str; JOINTS] = [#(#names),*];
+        /// Joint types (`revolute`, `continuous`, `prismatic`).
+        pub const JOINT_TYPES: [&str; JOINTS] = [#(#kinds),*];
+        /// Lower position limits of the joints; `-INFINITY` where unbounded.
+        #lints
+        pub const Q_MIN: [f64; JOINTS] = #q_min;
+        /// Upper position limits of the joints; `INFINITY` where unbounded.
+        #lints
+        pub const Q_MAX: [f64; JOINTS] = #q_max;
+        /// Velocity limits from the URDF; `INFINITY` where not given.
+        #lints
+        pub const VELOCITY_LIMIT: [f64; JOINTS] = #vel;
+        /// Effort limits from the URDF; `INFINITY` where not given.
+        #lints
+        pub const EFFORT_LIMIT: [f64; JOINTS] = #eff;
+        /// Total mass, kg.
+        #lints
+        pub const TOTAL_MASS: f64 = #mass;
+        /// Gravity the dynamics were generated for, world frame, m/s².
+        #lints
+        pub const GRAVITY: [f64; 3] = #grav;
+        /// Tip links: `fk`/`jacobian` are for the first.
+        pub const TIP_LINKS: [&str; #ntips] = [#(#tip_lits),*];
+        #mimic
+    }
+}
+
 /// The constants of the parametric family.
 fn parameter_constants(model: &Model, base: &BaseParams) -> TokenStream {
     let bodies = Literal::usize_unsuffixed(model.bodies());
@@ -670,6 +798,9 @@ fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
     if opts.coriolis != CoriolisForm::Christoffel {
         h.push_str(&format!("// Coriolis matrix: {:?} form\n", opts.coriolis));
     }
+    if opts.floating_base {
+        h.push_str("// Floating base: q = [x y z, qx qy qz qw, joints] (NQ), v = [base twist in the base frame, linear first; joints] (NV)\n");
+    }
     if !opts.skip.is_empty() {
         let skipped: Vec<&str> = opts.skip.iter().map(|f| f.name()).collect();
         h.push_str(&format!("// Skipped functions: {}\n", skipped.join(", ")));
@@ -677,6 +808,14 @@ fn header(model: &Model, opts: &Options, tips: &[String]) -> String {
     h.push_str(&format!("// Joints ({}):\n", model.dof()));
     for j in &model.joints {
         match &j.mimic {
+            None if j.kind == symdyn_model::JointKind::FreeFlyer => h.push_str(&format!(
+                "//   q[{}..{}] {} (free-flyer), v[{}..{}]\n",
+                j.idx_q,
+                j.idx_q + 7,
+                comment_safe(&j.name),
+                j.idx_v,
+                j.idx_v + 6
+            )),
             None => h.push_str(&format!(
                 "//   q[{}] {} ({})\n",
                 j.idx_q,

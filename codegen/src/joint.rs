@@ -33,6 +33,54 @@ impl<'m> SymJoint<'m> {
         g.compose(&origin, &motion)
     }
 
+    /// True for the free-flyer root of a floating base, whose six velocity
+    /// coordinates the algorithms treat as a block (`S = 1₆`, parent the world).
+    pub fn is_free_flyer(&self) -> bool {
+        self.joint.kind == JointKind::FreeFlyer
+    }
+
+    /// The free-flyer's part of a velocity-sized vector as a motion: `v` is
+    /// `[vx vy vz, wx wy wz]`, linear first, so `S v = (v[3..6], v[0..3])`.
+    pub fn free_motion(&self, v: &[Id]) -> SymMotion {
+        let k = self.joint.idx_v;
+        SymMotion {
+            angular: [v[k + 3], v[k + 4], v[k + 5]],
+            linear: [v[k], v[k + 1], v[k + 2]],
+        }
+    }
+
+    /// `Sᵀ f` for the free-flyer: the force in the velocity order, `[f, n]`.
+    pub fn free_components(f: &SymForce) -> [Id; 6] {
+        [
+            f.linear[0],
+            f.linear[1],
+            f.linear[2],
+            f.angular[0],
+            f.angular[1],
+            f.angular[2],
+        ]
+    }
+
+    /// The free-flyer's six motion columns (unit linear, then unit angular).
+    pub fn free_columns(g: &mut Graph) -> [SymMotion; 6] {
+        let (zero, one) = (g.zero(), g.one());
+        std::array::from_fn(|k| {
+            let mut e = [zero; 3];
+            e[k % 3] = one;
+            if k < 3 {
+                SymMotion {
+                    angular: [zero; 3],
+                    linear: e,
+                }
+            } else {
+                SymMotion {
+                    angular: e,
+                    linear: [zero; 3],
+                }
+            }
+        })
+    }
+
     /// The coordinate of this joint whose rate drives it, and the factor:
     /// `(idx_v, 1)`, or `(source idx_v, multiplier)` for a mimic joint.
     pub fn driver(&self) -> (usize, f64) {

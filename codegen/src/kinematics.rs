@@ -77,6 +77,7 @@ impl<'m> SymModel<'m> {
             nv: self.model.nv(),
             params: 10 * self.model.bodies(),
             base_params: 0,
+            floating: self.model.is_floating(),
         }
     }
 
@@ -120,6 +121,20 @@ impl<'m> SymModel<'m> {
         let Some(b) = link.body else { return cols };
         for j in self.model.path_to(b) {
             let joint = self.joint(j);
+            if joint.is_free_flyer() {
+                // The base's columns: unit body twists, in world axes, moved to the link.
+                let pose = self.pose[j];
+                let g = &mut self.g;
+                let r = g.vsub(&tip, &pose.p);
+                for (c, s) in SymJoint::free_columns(g).iter().enumerate() {
+                    let w = g.mv(&pose.r, &s.angular);
+                    let lin = g.mv(&pose.r, &s.linear);
+                    let wxr = g.cross(&w, &r);
+                    let v = g.vadd(&lin, &wxr);
+                    cols[joint.joint.idx_v + c] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+                }
+                continue;
+            }
             let s = joint.motion_subspace(&mut self.g);
             let pose = self.pose[j];
             let g = &mut self.g;

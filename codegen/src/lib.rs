@@ -12,7 +12,8 @@
 //! - [`joint`]: symbolic joint models (configuration map, motion subspace);
 //!   [`params`]: the one accessor of the inertial parameters;
 //! - [`kinematics`], [`rnea`], [`crba`], [`christoffel`],
-//!   [`forward_dynamics`], [`energy`]: the robot's quantities as expressions;
+//!   [`forward_dynamics`], [`energy`], [`centroidal`]: the robot's quantities
+//!   as expressions;
 //! - [`functions`]: the table of generated functions, each with its
 //!   [`signature`] and builder;
 //! - [`emit`]: expressions → Rust syntax trees; [`mod@generate`]: the whole
@@ -37,6 +38,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod builder;
+pub mod centroidal;
 pub mod christoffel;
 pub mod crba;
 pub mod emit;

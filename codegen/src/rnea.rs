@@ -23,6 +23,11 @@ pub fn velocities(sm: &mut SymModel, qd: &[Id]) -> Vec<SymMotion> {
         let joint = sm.joint(i);
         let x = sm.local[i];
         let g = &mut sm.g;
+        if joint.is_free_flyer() {
+            // The root of a floating base: its velocity is its coordinates'.
+            v.push(joint.free_motion(qd));
+            continue;
+        }
         let v_in = match joint.joint.parent {
             Some(p) => x.inv_act_motion(g, &v[p]),
             None => SymMotion::zero(g),
@@ -58,6 +63,16 @@ pub fn rnea(sm: &mut SymModel, qd: &[Id], qdd: &[Id], gravity: &Vector3<f64>) ->
         };
         // The parent's acceleration seen in this body's frame.
         let a_in = x.inv_act_motion(g, &a_parent);
+        if joint.is_free_flyer() {
+            // The world at rest is the parent: a = X⁻¹(−g) + S q̈, and the
+            // velocity product v × S q̇ = v × v vanishes.
+            let s_qdd = joint.free_motion(qdd);
+            a.push(a_in.add(g, &s_qdd));
+            let ia = inertia.mul_motion(g, &a[i]);
+            let iv = inertia.mul_motion(g, &v[i]);
+            f.push(v[i].add_cross_force(g, &ia, &iv));
+            continue;
+        }
         let s = joint.motion_subspace(g);
         let (qd_j, qdd_j) = (joint.rate(g, qd), joint.rate(g, qdd));
         let s_qd = s.scale(g, qd_j);
@@ -81,6 +96,14 @@ fn backward_pass(sm: &mut SymModel, mut f: Vec<SymForce>) -> Vec<Id> {
     for i in (0..sm.model.bodies()).rev() {
         let joint = sm.joint(i);
         let g = &mut sm.g;
+        if joint.is_free_flyer() {
+            // The base wrench, base frame, force first (a root: nothing above).
+            let k = joint.joint.idx_v;
+            for (c, x) in crate::joint::SymJoint::free_components(&f[i]).into_iter().enumerate() {
+                tau[k + c] = g.add(tau[k + c], x);
+            }
+            continue;
+        }
         let s = joint.motion_subspace(g);
         let t = s.dot(g, &f[i]);
         let (k, a) = joint.driver();

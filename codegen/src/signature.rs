@@ -3,8 +3,8 @@
 //!
 //! Configuration and velocity vectors are distinct lengths (`Nq`, `Nv`), so a
 //! joint kind with `nq ≠ nv` (a free-flyer's quaternion) changes sizes, not
-//! signatures. While every joint of the model has `nq = nv = 1`, both are
-//! written `DOF` in the emitted code.
+//! signatures. On a fixed base (every joint `nq = nv = 1`) both are written
+//! `DOF` in the emitted code; on a floating base they are `NQ` and `NV`.
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
@@ -92,6 +92,8 @@ pub struct Sizes {
     pub params: usize,
     /// Number of base parameters (0 unless computed).
     pub base_params: usize,
+    /// A floating base: `Nq` and `Nv` are written `NQ` and `NV`, not `DOF`.
+    pub floating: bool,
 }
 
 impl Dim {
@@ -106,10 +108,20 @@ impl Dim {
         }
     }
 
-    /// The size as written in the emitted code.
+    /// The size as written in the emitted code of a model of `sizes`:
+    /// [`Dim::tokens`], except `NQ`/`NV` on a floating base.
+    pub fn tokens_in(self, sizes: &Sizes) -> TokenStream {
+        match self {
+            Dim::Nq if sizes.floating => quote!(NQ),
+            Dim::Nv if sizes.floating => quote!(NV),
+            _ => self.tokens(),
+        }
+    }
+
+    /// The size as written in the emitted code of a fixed-base model.
     pub fn tokens(self) -> TokenStream {
         match self {
-            // Every joint kind has nq = nv = 1 so far: both are the module's `DOF`.
+            // A fixed base has nq = nv: both are the module's `DOF`.
             Dim::Nq | Dim::Nv => quote!(DOF),
             Dim::Params => quote!(10 * BODIES),
             Dim::BaseParams => quote!(BASE_PARAM_COUNT),

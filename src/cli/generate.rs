@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use symdyn::codegen::{Function, Options, generate};
 
-use super::{CliError, CoriolisArg, load_model_strict};
+use super::{CliError, CoriolisArg, load_model_base};
 
 #[derive(Args, Debug)]
 pub struct GenerateArgs {
@@ -27,6 +27,13 @@ pub struct GenerateArgs {
     /// derivatives of gravity, inverse and forward dynamics.
     #[arg(long)]
     derivatives: bool,
+    /// Floating base: a free-flyer at the root link. `q` starts with the base
+    /// position and unit quaternion `[x y z, qx qy qz qw]` (world frame), `v`
+    /// with the base's twist in the base frame, linear first; constants `NQ`
+    /// and `NV`; only fk/jacobian, M, g, ID, FD, energies and
+    /// centroidal_momentum_matrix are emitted.
+    #[arg(long)]
+    floating_base: bool,
     /// Refuse a URDF that loads only with warnings (non-physical inertias,
     /// a mimic in a fixed joint) instead of generating from it as given.
     #[arg(long)]
@@ -61,7 +68,12 @@ pub struct GenerateArgs {
 }
 
 pub fn run(a: GenerateArgs) -> Result<(), CliError> {
-    let mut model = load_model_strict(a.robot.as_deref(), a.urdf.as_deref(), a.strict)?;
+    let base = if a.floating_base {
+        symdyn::model::Base::Floating
+    } else {
+        symdyn::model::Base::Fixed
+    };
+    let mut model = load_model_base(a.robot.as_deref(), a.urdf.as_deref(), a.strict, base)?;
     if let Some(name) = a.name {
         model.name = name;
     }
@@ -75,6 +87,7 @@ pub fn run(a: GenerateArgs) -> Result<(), CliError> {
         strict: a.strict,
         parameters: a.parameters,
         derivatives: a.derivatives,
+        floating_base: a.floating_base,
         ..Options::default()
     };
     if let Some(g) = a.gravity {

@@ -73,7 +73,18 @@ pub fn load_model_strict(
     path: Option<&std::path::Path>,
     strict: bool,
 ) -> Result<Model, CliError> {
-    let model = read_model(robot, path)?;
+    load_model_base(robot, path, strict, symdyn::model::Base::Fixed)
+}
+
+/// [`load_model_strict`] with the given base (a free-flyer at the root link
+/// for [`Base::Floating`](symdyn::model::Base::Floating)).
+pub fn load_model_base(
+    robot: Option<&str>,
+    path: Option<&std::path::Path>,
+    strict: bool,
+    base: symdyn::model::Base,
+) -> Result<Model, CliError> {
+    let model = read_model(robot, path, base)?;
     if !strict {
         for w in model.warnings() {
             eprintln!("warning: {w}");
@@ -82,7 +93,11 @@ pub fn load_model_strict(
     Ok(model)
 }
 
-fn read_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Model, CliError> {
+fn read_model(
+    robot: Option<&str>,
+    path: Option<&std::path::Path>,
+    base: symdyn::model::Base,
+) -> Result<Model, CliError> {
     match (robot, path) {
         (Some(name), None) => {
             let (file, text) = symdyn::generated::bundled_urdf(name).ok_or_else(|| {
@@ -95,9 +110,9 @@ fn read_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Mod
                     names.join(", ")
                 )
             })?;
-            Ok(Model::from_urdf_str(text, file)?)
+            Ok(Model::from_urdf_str_with_base(text, file, base)?)
         }
-        (None, Some(p)) => Ok(Model::from_urdf_file(p)?),
+        (None, Some(p)) => Ok(Model::from_urdf_file_with_base(p, base)?),
         (None, None) => Err("name a robot: --robot NAME or a URDF file".into()),
         (Some(_), Some(_)) => Err("give either --robot or a URDF file, not both".into()),
     }
