@@ -33,5 +33,17 @@ fn main() {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
+    // The quadruped on a floating base (a free-flyer at the trunk), with the
+    // four feet as tips.
+    let mut quadruped = symdyn_codegen::Builder::new("robots/quadruped.urdf")
+        .module_name("quadruped")
+        .floating_base(true);
+    for foot in ["FR_foot", "FL_foot", "RR_foot", "RL_foot"] {
+        quadruped = quadruped.tip(foot);
+    }
+    if let Err(e) = quadruped.generate() {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
     println!("cargo:rerun-if-changed=build.rs");
 }

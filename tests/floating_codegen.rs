@@ -15,18 +15,23 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use symdyn_codegen::{GenerateErrorKind, Lowered, Options, generate, lower};
 use symdyn_runtime::Base;
+use symdyn_runtime::Model;
 use symdyn_runtime::floating;
 use symdyn_runtime::testing::{RandomRobotSpec, random_configuration, random_urdf, rng};
-use symdyn_runtime::Model;
 
 fn rel(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
     let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
-    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
 }
 
 fn row_major<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Vec<f64> {
-    (0..R).flat_map(|r| (0..C).map(move |c| m[(r, c)])).collect()
+    (0..R)
+        .flat_map(|r| (0..C).map(move |c| m[(r, c)]))
+        .collect()
 }
 
 fn opts() -> Options {
@@ -40,7 +45,15 @@ fn opts() -> Options {
 fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
     let lowered: Lowered = lower(model, &opts()).unwrap();
     let names: Vec<&str> = lowered.specs.iter().map(|s| s.name.as_str()).collect();
-    for f in ["mass_matrix", "gravity", "inverse_dynamics", "forward_dynamics", "kinetic_energy", "potential_energy", "centroidal_momentum_matrix"] {
+    for f in [
+        "mass_matrix",
+        "gravity",
+        "inverse_dynamics",
+        "forward_dynamics",
+        "kinetic_energy",
+        "potential_energy",
+        "centroidal_momentum_matrix",
+    ] {
         assert!(names.contains(&f), "{f} missing: {names:?}");
     }
     assert!(!names.contains(&"christoffel"));
@@ -54,11 +67,17 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
         let (qs, vs, as_, ts) = (q.as_slice(), v.as_slice(), a.as_slice(), tau.as_slice());
         let m = floating::crba::<NQ, NV>(model, &q);
         let mut checks: Vec<(String, Vec<f64>, Vec<f64>)> = vec![
-            ("mass_matrix".into(), eval("mass_matrix", &[qs]), row_major(&m)),
+            (
+                "mass_matrix".into(),
+                eval("mass_matrix", &[qs]),
+                row_major(&m),
+            ),
             (
                 "gravity".into(),
                 eval("gravity", &[qs]),
-                floating::generalized_gravity::<NQ, NV>(model, &g, &q).as_slice().to_vec(),
+                floating::generalized_gravity::<NQ, NV>(model, &g, &q)
+                    .as_slice()
+                    .to_vec(),
             ),
             (
                 "inverse_dynamics".into(),
@@ -68,7 +87,10 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
             (
                 "forward_dynamics".into(),
                 eval("forward_dynamics", &[qs, vs, ts]),
-                floating::forward_dynamics(model, &g, &q, &v, &tau).unwrap().as_slice().to_vec(),
+                floating::forward_dynamics(model, &g, &q, &v, &tau)
+                    .unwrap()
+                    .as_slice()
+                    .to_vec(),
             ),
             (
                 "kinetic_energy".into(),
@@ -88,30 +110,69 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
         ];
         // A_G v against the momentum summed body by body.
         let ag = eval("centroidal_momentum_matrix", &[qs]);
-        let agv: Vec<f64> = (0..6).map(|r| (0..NV).map(|c| ag[r * NV + c] * v[c]).sum()).collect();
-        checks.push(("A_G v".into(), agv, floating::centroidal_momentum(model, &q, &v).as_slice().to_vec()));
+        let agv: Vec<f64> = (0..6)
+            .map(|r| (0..NV).map(|c| ag[r * NV + c] * v[c]).sum())
+            .collect();
+        checks.push((
+            "A_G v".into(),
+            agv,
+            floating::centroidal_momentum(model, &q, &v)
+                .as_slice()
+                .to_vec(),
+        ));
         // FD(ID) = v̇, generated on both sides.
         let id = eval("inverse_dynamics", &[qs, vs, as_]);
-        checks.push(("FD(ID)".into(), eval("forward_dynamics", &[qs, vs, &id]), as_.to_vec()));
+        checks.push((
+            "FD(ID)".into(),
+            eval("forward_dynamics", &[qs, vs, &id]),
+            as_.to_vec(),
+        ));
         // RNE(q, v, a) − RNE(q, v, 0) = M a, generated on both sides.
         let zero = [0.0; NV];
         let bias = eval("inverse_dynamics", &[qs, vs, &zero]);
         let mg = eval("mass_matrix", &[qs]);
-        let ma: Vec<f64> = (0..NV).map(|i| (0..NV).map(|j| mg[i * NV + j] * a[j]).sum()).collect();
-        checks.push(("RNE − bias = M a".into(), id.iter().zip(&bias).map(|(x, y)| x - y).collect(), ma));
+        let ma: Vec<f64> = (0..NV)
+            .map(|i| (0..NV).map(|j| mg[i * NV + j] * a[j]).sum())
+            .collect();
+        checks.push((
+            "RNE − bias = M a".into(),
+            id.iter().zip(&bias).map(|(x, y)| x - y).collect(),
+            ma,
+        ));
         for (t, tip) in lowered.tips.iter().enumerate() {
             let suffix = if lowered.tips.len() > 1 {
-                format!("_{}", lowered.specs.iter().filter(|s| s.name.starts_with("fk_") && !s.name.starts_with("fk_jacobian")).nth(t).unwrap().name.trim_start_matches("fk_"))
+                format!(
+                    "_{}",
+                    lowered
+                        .specs
+                        .iter()
+                        .filter(|s| s.name.starts_with("fk_") && !s.name.starts_with("fk_jacobian"))
+                        .nth(t)
+                        .unwrap()
+                        .name
+                        .trim_start_matches("fk_")
+                )
             } else {
                 String::new()
             };
             let (pose, jac) = floating::fk_jacobian::<NQ, NV>(model, tip, &q);
-            checks.push((format!("fk{suffix}"), eval(&format!("fk{suffix}"), &[qs]), pose.to_homogeneous().iter().flatten().copied().collect()));
-            checks.push((format!("jacobian{suffix}"), eval(&format!("jacobian{suffix}"), &[qs]), row_major(&jac)));
+            checks.push((
+                format!("fk{suffix}"),
+                eval(&format!("fk{suffix}"), &[qs]),
+                pose.to_homogeneous().iter().flatten().copied().collect(),
+            ));
+            checks.push((
+                format!("jacobian{suffix}"),
+                eval(&format!("jacobian{suffix}"), &[qs]),
+                row_major(&jac),
+            ));
         }
         for (name, got, want) in checks {
             let e = rel(&got, &want);
-            assert!(e < 1e-10, "{name}: relative error {e:e}\n got {got:?}\nwant {want:?}");
+            assert!(
+                e < 1e-10,
+                "{name}: relative error {e:e}\n got {got:?}\nwant {want:?}"
+            );
         }
     }
 }
@@ -150,11 +211,22 @@ fn floating_base_signatures_use_nq_and_nv() {
     assert!(src.contains("pub const NQ: usize = 9;"), "{src}");
     assert!(src.contains("pub const NV: usize = 8;"));
     assert!(src.contains("pub fn mass_matrix(q: &[f64; NQ]) -> [[f64; NV]; NV]"));
-    assert!(src.contains("pub fn inverse_dynamics(q: &[f64; NQ], qd: &[f64; NV], qdd: &[f64; NV]) -> [f64; NV]"));
-    assert!(src.contains("-> [[f64; NV]; 6]"), "jacobian and A_G are 6 × NV");
+    assert!(src.contains(
+        "pub fn inverse_dynamics(q: &[f64; NQ], qd: &[f64; NV], qdd: &[f64; NV]) -> [f64; NV]"
+    ));
+    assert!(
+        src.contains("-> [[f64; NV]; 6]"),
+        "jacobian and A_G are 6 × NV"
+    );
     assert!(!src.contains("DOF"));
     // The quaternion is used as given: no square root, no division by its norm.
-    let fk = src.split("pub fn fk(").nth(1).unwrap().split("\n}\n").next().unwrap();
+    let fk = src
+        .split("pub fn fk(")
+        .nth(1)
+        .unwrap()
+        .split("\n}\n")
+        .next()
+        .unwrap();
     assert!(!fk.contains("sqrt") && !fk.contains(" / "), "{fk}");
     assert!(!fk.contains(" if "), "branch-free");
 }
@@ -165,10 +237,21 @@ fn floating_base_option_and_model_must_agree() {
     let fixed = Model::from_urdf_str(&urdf, "r.urdf").unwrap();
     let e = lower(&fixed, &opts()).err().unwrap();
     assert_eq!(e.kind, GenerateErrorKind::Unsupported);
-    assert!(e.to_string().contains("r.urdf") && e.to_string().contains("Base::Floating"), "{e}");
+    assert!(
+        e.to_string().contains("r.urdf") && e.to_string().contains("Base::Floating"),
+        "{e}"
+    );
     let floating = Model::from_urdf_str_with_base(&urdf, "r.urdf", Base::Floating).unwrap();
     let e = lower(&floating, &Options::default()).err().unwrap();
     assert_eq!(e.kind, GenerateErrorKind::Unsupported);
-    let e = lower(&floating, &Options { derivatives: true, ..opts() }).err().unwrap();
+    let e = lower(
+        &floating,
+        &Options {
+            derivatives: true,
+            ..opts()
+        },
+    )
+    .err()
+    .unwrap();
     assert!(e.to_string().contains("derivatives"), "{e}");
 }

@@ -310,7 +310,11 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
             GenerateErrorKind::Unsupported,
             format!(
                 "cannot be combined with {}: the parametric family and the derivatives are generated for a fixed base only",
-                if opts.parameters { "parameters" } else { "derivatives" }
+                if opts.parameters {
+                    "parameters"
+                } else {
+                    "derivatives"
+                }
             ),
         ));
     }

@@ -99,7 +99,10 @@ fn backward_pass(sm: &mut SymModel, mut f: Vec<SymForce>) -> Vec<Id> {
         if joint.is_free_flyer() {
             // The base wrench, base frame, force first (a root: nothing above).
             let k = joint.joint.idx_v;
-            for (c, x) in crate::joint::SymJoint::free_components(&f[i]).into_iter().enumerate() {
+            for (c, x) in crate::joint::SymJoint::free_components(&f[i])
+                .into_iter()
+                .enumerate()
+            {
                 tau[k + c] = g.add(tau[k + c], x);
             }
             continue;

@@ -2,8 +2,9 @@
 //!
 //! Kinematics and dynamics of symdyn's bundled robots, generated from the
 //! URDFs in `robots/` by `build.rs` on every `cargo build` that changes them.
-//! Each module (`planar2r`, `ur5e`, `panda`, `awkward`) is standalone code
-//! with the API of `symdyn-codegen`; each robot also has a unit struct
+//! Each module (`planar2r`, `ur5e`, `panda`, `awkward`, and the floating-base
+//! [`quadruped`]) is standalone code
+//! with the API of `symdyn-codegen`; each fixed-base robot also has a unit struct
 //! implementing the runtime's [`Kinematics`](symdyn_runtime::Kinematics) and
 //! [`Dynamics`](symdyn_runtime::Dynamics) traits.
 //!
@@ -47,8 +48,27 @@ pub mod ur5e_split {
     include!(concat!(env!("OUT_DIR"), "/ur5e_split.rs"));
 }
 
+/// The Unitree A1 quadruped (12 revolute joints, published parameters) on a
+/// floating base: `q = [x y z, qx qy qz qw, 12 joints]` (`NQ = 19`), `v` the
+/// trunk's twist in the trunk frame (linear first) and the joint rates (`NV =
+/// 18`); `fk_<foot>`/`jacobian_<foot>` for the four feet in the world frame,
+/// `mass_matrix`, `gravity`, `inverse_dynamics`, `forward_dynamics` (free
+/// flight), the energies and `centroidal_momentum_matrix`. Integrate with
+/// `symdyn_runtime::free_flyer::integrate`.
+///
+/// ```
+/// use symdyn_generated::quadruped;
+/// let mut q = [0.0; quadruped::NQ];
+/// q[6] = 1.0; // identity orientation
+/// let m = quadruped::mass_matrix(&q);
+/// assert!((m[0][0] - quadruped::TOTAL_MASS).abs() < 1e-12);
+/// ```
+pub mod quadruped {
+    include!(concat!(env!("OUT_DIR"), "/quadruped.rs"));
+}
+
 /// The bundled URDF documents, by module name: `(name, file name, text)`.
-pub const URDF_SOURCES: [(&str, &str, &str); 4] = [
+pub const URDF_SOURCES: [(&str, &str, &str); 5] = [
     (
         "planar2r",
         "planar2r.urdf",
@@ -60,6 +80,11 @@ pub const URDF_SOURCES: [(&str, &str, &str); 4] = [
         "awkward",
         "awkward.urdf",
         include_str!("../robots/awkward.urdf"),
+    ),
+    (
+        "quadruped",
+        "quadruped.urdf",
+        include_str!("../robots/quadruped.urdf"),
     ),
 ];
 

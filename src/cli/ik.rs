@@ -43,7 +43,7 @@ enum SolverKind {
                         output) are in radians (metres for prismatic joints)."
 )]
 pub struct IkArgs {
-    /// A bundled robot: planar2r, ur5e, panda, awkward.
+    /// A bundled robot: planar2r, ur5e, panda, awkward, quadruped.
     #[arg(long, conflicts_with = "urdf", required_unless_present = "urdf")]
     robot: Option<String>,
     /// A URDF file (any robot up to 16 DoF).

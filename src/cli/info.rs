@@ -12,7 +12,7 @@ use super::{CliError, CoriolisArg, load_model_strict};
 pub struct InfoArgs {
     /// The URDF file.
     urdf: Option<PathBuf>,
-    /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward.
+    /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward, quadruped.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
     /// Tip link(s) for the kinematics counts; repeat or comma-separate, `all`

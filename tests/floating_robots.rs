@@ -1,0 +1,313 @@
+//! The bundled floating-base robots: the compiled quadruped module
+//! (`symdyn_generated::quadruped`, Unitree A1 on a free-flyer) and the
+//! humanoid (Unitree H2, lowered and interpreted: it is not compiled into the
+//! test suite) against the generic floating-base reference, the Jacobians
+//! against finite differences of the generated FK through `integrate`, and
+//! the invariances of a floating base.
+//!
+//! Tolerances: generated and generic are the same quantities by different
+//! algorithms (1e-10 relative, rounding is 1e-14); finite differences with
+//! central step h = 1e-6 have truncation h²/6 · |x⃛| < 1e-11 (|x⃛| ≲ 10 for
+//! links under 1 m) and rounding 1e-16/h = 1e-10, so 1e-8.
+
+use nalgebra::{SMatrix, SVector, Vector3};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use symdyn_codegen::{Options, lower};
+use symdyn_generated::quadruped;
+use symdyn_runtime::free_flyer::integrate;
+use symdyn_runtime::testing::{random_configuration, rng};
+use symdyn_runtime::{Base, Model, floating, so3};
+
+const NQ: usize = quadruped::NQ;
+const NV: usize = quadruped::NV;
+const FEET: [&str; 4] = ["FR_foot", "FL_foot", "RR_foot", "RL_foot"];
+
+fn model(name: &str) -> Model {
+    let (file, text) = symdyn_generated::bundled_urdf(name)
+        .map(|(f, t)| (f.to_string(), t.to_string()))
+        .unwrap_or_else(|| {
+            let path = format!(
+                "{}/generated/robots/{name}.urdf",
+                env!("CARGO_MANIFEST_DIR")
+            );
+            (path.clone(), std::fs::read_to_string(&path).unwrap())
+        });
+    Model::from_urdf_str_with_base(&text, &file, Base::Floating).unwrap()
+}
+
+fn rel(a: &[f64], b: &[f64]) -> f64 {
+    let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
+}
+
+fn flat<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Vec<f64> {
+    (0..R)
+        .flat_map(|r| (0..C).map(move |c| m[(r, c)]))
+        .collect()
+}
+
+fn state(r: &mut ChaCha8Rng, m: &Model) -> ([f64; NQ], [f64; NV], [f64; NV]) {
+    let q: [f64; NQ] = random_configuration(r, m, 1.5).try_into().unwrap();
+    let v = std::array::from_fn(|_| r.random_range(-2.0..2.0));
+    let a = std::array::from_fn(|_| r.random_range(-5.0..5.0));
+    (q, v, a)
+}
+
+#[test]
+fn the_quadruped_is_the_published_a1_on_a_free_flyer() {
+    let m = model("quadruped");
+    assert_eq!((m.nq(), m.nv(), NQ, NV), (19, 18, 19, 18));
+    assert!((m.total_mass() - 13.741).abs() < 1e-12);
+    assert_eq!(quadruped::TOTAL_MASS, m.total_mass());
+    assert_eq!(quadruped::JOINTS, 12);
+    assert_eq!(quadruped::TIP_LINKS, FEET);
+}
+
+#[test]
+fn generated_quadruped_matches_the_generic_reference() {
+    let m = model("quadruped");
+    let g = Vector3::from(quadruped::GRAVITY);
+    let mut r = rng(31);
+    for _ in 0..20 {
+        let (q, v, a) = state(&mut r, &m);
+        let (qv, vv, av) = (SVector::from(q), SVector::from(v), SVector::from(a));
+        let mass = floating::crba::<NQ, NV>(&m, &qv);
+        let tau = floating::rnea(&m, &g, &qv, &vv, &av);
+        let checks: Vec<(&str, Vec<f64>, Vec<f64>)> = vec![
+            (
+                "mass_matrix",
+                quadruped::mass_matrix(&q).concat(),
+                flat(&mass),
+            ),
+            (
+                "gravity",
+                quadruped::gravity(&q).to_vec(),
+                floating::generalized_gravity::<NQ, NV>(&m, &g, &qv)
+                    .as_slice()
+                    .to_vec(),
+            ),
+            (
+                "inverse_dynamics",
+                quadruped::inverse_dynamics(&q, &v, &a).to_vec(),
+                tau.as_slice().to_vec(),
+            ),
+            (
+                "forward_dynamics(ID)",
+                quadruped::forward_dynamics(&q, &v, &tau.into()).to_vec(),
+                a.to_vec(),
+            ),
+            (
+                "kinetic_energy",
+                vec![quadruped::kinetic_energy(&q, &v)],
+                vec![0.5 * vv.dot(&(mass * vv))],
+            ),
+            (
+                "potential_energy",
+                vec![quadruped::potential_energy(&q)],
+                vec![floating::potential_energy::<NQ, NV>(&m, &g, &qv)],
+            ),
+            (
+                "centroidal_momentum_matrix",
+                quadruped::centroidal_momentum_matrix(&q).concat(),
+                flat(&floating::centroidal_momentum_matrix::<NQ, NV>(&m, &qv)),
+            ),
+        ];
+        for (name, got, want) in checks {
+            assert!(rel(&got, &want) < 1e-10, "{name}: {:e}", rel(&got, &want));
+        }
+        let ag = quadruped::centroidal_momentum_matrix(&q);
+        let h: Vec<f64> = (0..6)
+            .map(|i| (0..NV).map(|j| ag[i][j] * v[j]).sum())
+            .collect();
+        let want = floating::centroidal_momentum(&m, &qv, &vv);
+        assert!(
+            rel(&h, want.as_slice()) < 1e-10,
+            "A_G v vs body-by-body momentum"
+        );
+        let fks = [
+            quadruped::fk_fr_foot(&q),
+            quadruped::fk_fl_foot(&q),
+            quadruped::fk_rr_foot(&q),
+            quadruped::fk_rl_foot(&q),
+        ];
+        let jacs = [
+            quadruped::jacobian_fr_foot(&q),
+            quadruped::jacobian_fl_foot(&q),
+            quadruped::jacobian_rr_foot(&q),
+            quadruped::jacobian_rl_foot(&q),
+        ];
+        for (k, foot) in FEET.iter().enumerate() {
+            let (pose, jac) = floating::fk_jacobian::<NQ, NV>(&m, m.link(foot).unwrap(), &qv);
+            assert!(
+                rel(&fks[k].concat(), &pose.to_homogeneous().concat()) < 1e-12,
+                "fk {foot}"
+            );
+            assert!(
+                rel(&jacs[k].concat(), &flat(&jac)) < 1e-12,
+                "jacobian {foot}"
+            );
+        }
+    }
+}
+
+#[test]
+fn generated_feet_jacobians_are_derivatives_of_generated_fk_through_integrate() {
+    let m = model("quadruped");
+    let mut r = rng(32);
+    let fk = |q: &SVector<f64, NQ>| {
+        let q: [f64; NQ] = (*q).into();
+        [
+            quadruped::fk_fr_foot(&q),
+            quadruped::fk_fl_foot(&q),
+            quadruped::fk_rr_foot(&q),
+            quadruped::fk_rl_foot(&q),
+        ]
+    };
+    for _ in 0..10 {
+        let (q, _, _) = state(&mut r, &m);
+        let jacs = [
+            quadruped::jacobian_fr_foot(&q),
+            quadruped::jacobian_fl_foot(&q),
+            quadruped::jacobian_rr_foot(&q),
+            quadruped::jacobian_rl_foot(&q),
+        ];
+        let qv = SVector::from(q);
+        let h = 1e-6;
+        for c in 0..NV {
+            let e = SVector::<f64, NV>::from_fn(|i, _| if i == c { h } else { 0.0 });
+            let (plus, minus) = (
+                fk(&integrate(&qv, &e, 1.0)),
+                fk(&integrate(&qv, &(-e), 1.0)),
+            );
+            for f in 0..4 {
+                let p = symdyn_runtime::RigidTransform::from_homogeneous(&plus[f]);
+                let mi = symdyn_runtime::RigidTransform::from_homogeneous(&minus[f]);
+                let lin = (p.translation - mi.translation) / (2.0 * h);
+                let ang = so3::log(&(p.rotation * mi.rotation.transpose())) / (2.0 * h);
+                for i in 0..3 {
+                    assert!(
+                        (jacs[f][i][c] - lin[i]).abs() < 1e-8,
+                        "{} column {c} linear",
+                        FEET[f]
+                    );
+                    assert!(
+                        (jacs[f][3 + i][c] - ang[i]).abs() < 1e-8,
+                        "{} column {c} angular",
+                        FEET[f]
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// M depends on the joints only (base-frame velocities); g does not change
+/// when the base moves horizontally (or vertically) in a uniform field, and
+/// its joint part is that of the fixed-base robot under gravity seen in the
+/// base frame.
+#[test]
+fn base_motion_invariances_of_the_generated_quadruped() {
+    let m = model("quadruped");
+    let mut r = rng(33);
+    for _ in 0..20 {
+        let (q, _, _) = state(&mut r, &m);
+        let mut moved = q;
+        moved[0] += r.random_range(-10.0..10.0);
+        moved[1] += r.random_range(-10.0..10.0);
+        assert!(
+            rel(
+                &quadruped::mass_matrix(&q).concat(),
+                &quadruped::mass_matrix(&moved).concat()
+            ) < 1e-14
+        );
+        assert!(rel(&quadruped::gravity(&q), &quadruped::gravity(&moved)) < 1e-13);
+        let mut turned = q;
+        let other = random_configuration(&mut r, &m, 1.0);
+        turned[3..7].copy_from_slice(&other[3..7]);
+        assert!(
+            rel(
+                &quadruped::mass_matrix(&q).concat(),
+                &quadruped::mass_matrix(&turned).concat()
+            ) < 1e-13
+        );
+        let up = {
+            let mut u = q;
+            u[2] += 1.0;
+            u
+        };
+        let du = quadruped::potential_energy(&up) - quadruped::potential_energy(&q);
+        assert!((du - quadruped::TOTAL_MASS * 9.81).abs() < 1e-10);
+    }
+}
+
+/// The humanoid (31 joints + free-flyer, NV = 37), lowered with the
+/// floating base and interpreted, against the generic reference.
+#[test]
+fn floating_humanoid_expressions_match_the_generic_reference() {
+    const HQ: usize = 38;
+    const HV: usize = 37;
+    let path = format!(
+        "{}/generated/robots/humanoid.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let m = Model::from_urdf_file_with_base(&path, Base::Floating).unwrap();
+    assert_eq!((m.nq(), m.nv()), (HQ, HV));
+    let opts = Options {
+        tips: vec!["all".into()],
+        floating_base: true,
+        ..Options::default()
+    };
+    let lowered = lower(&m, &opts).unwrap();
+    let g = Vector3::new(0.0, 0.0, -9.81);
+    let mut r = rng(34);
+    for _ in 0..3 {
+        let q = SVector::<f64, HQ>::from_column_slice(&random_configuration(&mut r, &m, 1.0));
+        let v = SVector::<f64, HV>::from_fn(|_, _| r.random_range(-2.0..2.0));
+        let a = SVector::<f64, HV>::from_fn(|_, _| r.random_range(-5.0..5.0));
+        let eval = |name: &str, args: &[&[f64]]| lowered.eval(name, args).unwrap();
+        let tau = floating::rnea(&m, &g, &q, &v, &a);
+        let checks: Vec<(&str, Vec<f64>, Vec<f64>)> = vec![
+            (
+                "mass_matrix",
+                eval("mass_matrix", &[q.as_slice()]),
+                flat(&floating::crba::<HQ, HV>(&m, &q)),
+            ),
+            (
+                "inverse_dynamics",
+                eval(
+                    "inverse_dynamics",
+                    &[q.as_slice(), v.as_slice(), a.as_slice()],
+                ),
+                tau.as_slice().to_vec(),
+            ),
+            (
+                "forward_dynamics(ID)",
+                eval(
+                    "forward_dynamics",
+                    &[q.as_slice(), v.as_slice(), tau.as_slice()],
+                ),
+                a.as_slice().to_vec(),
+            ),
+            (
+                "centroidal_momentum_matrix",
+                eval("centroidal_momentum_matrix", &[q.as_slice()]),
+                flat(&floating::centroidal_momentum_matrix::<HQ, HV>(&m, &q)),
+            ),
+        ];
+        for (name, got, want) in checks {
+            assert!(rel(&got, &want) < 1e-10, "{name}: {:e}", rel(&got, &want));
+        }
+        for (t, tip) in lowered.tips.iter().enumerate() {
+            let name = format!("jacobian_{}", symdyn_codegen::sanitize_ident(&tip.link));
+            let (_, jac) = floating::fk_jacobian::<HQ, HV>(&m, tip, &q);
+            assert!(
+                rel(&eval(&name, &[q.as_slice()]), &flat(&jac)) < 1e-12,
+                "{name} ({t})"
+            );
+        }
+    }
+}
