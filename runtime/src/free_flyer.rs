@@ -219,3 +219,67 @@ pub fn neutral<const NQ: usize>() -> SVector<f64, NQ> {
     q[6] = 1.0;
     q
 }
+
+/// `ad_ξ x` on se(3) × ℝⁿ in the velocity layout (`ξ = (ρ, φ)`, linear
+/// first): `(φ × x_v + ρ × x_ω, φ × x_ω)` for the base, zero for the joints
+/// (a commutative group).
+fn ad<const NV: usize>(xi: &SVector<f64, NV>, x: &SVector<f64, NV>) -> SVector<f64, NV> {
+    let (rho, phi) = (
+        Vector3::new(xi[0], xi[1], xi[2]),
+        Vector3::new(xi[3], xi[4], xi[5]),
+    );
+    let (v, w) = (
+        Vector3::new(x[0], x[1], x[2]),
+        Vector3::new(x[3], x[4], x[5]),
+    );
+    let lin = phi.cross(&v) + rho.cross(&w);
+    let ang = phi.cross(&w);
+    let mut out = SVector::<f64, NV>::zeros();
+    for k in 0..3 {
+        out[k] = lin[k];
+        out[3 + k] = ang[k];
+    }
+    out
+}
+
+/// `ξ̇` of `q(t) = q₀ ⊕ ξ(t)` moving with body velocity `v`: the body
+/// velocity of `q₀ exp(ξ)` is `dexp_{−ξ}(ξ̇)`, so `ξ̇ = dexp⁻¹_{−ξ}(v) = v + ½
+/// ad_ξ v + ¹⁄₁₂ ad_ξ² v + …`, the series truncated after the terms a
+/// fourth-order Runge–Kutta–Munthe-Kaas method needs.
+fn dexp_inv<const NV: usize>(xi: &SVector<f64, NV>, v: &SVector<f64, NV>) -> SVector<f64, NV> {
+    let a1 = ad(xi, v);
+    let a2 = ad(xi, &a1);
+    v + a1 * 0.5 + a2 * (1.0 / 12.0)
+}
+
+/// One step of the classical fourth-order Runge–Kutta–Munthe-Kaas method
+/// (RKMK4) for a floating-base robot: `q̇ = q · v` on SE(3) × ℝⁿ and
+/// `v̇ = accel(q, v)` (forward dynamics, generated or generic). The stages
+/// live in the Lie algebra at `q` (`q ⊕ ξ`, [`integrate`]), with `ξ̇ =
+/// dexp⁻¹_ξ(v)`, so the configuration stays on the manifold (the quaternion
+/// unit to rounding) and the method is fourth order in `dt`. No allocation.
+///
+/// # Panics
+/// Unless `NQ = NV + 1` and `NV ≥ 6`.
+pub fn rkmk4_step<const NQ: usize, const NV: usize>(
+    q: &SVector<f64, NQ>,
+    v: &SVector<f64, NV>,
+    dt: f64,
+    mut accel: impl FnMut(&SVector<f64, NQ>, &SVector<f64, NV>) -> SVector<f64, NV>,
+) -> (SVector<f64, NQ>, SVector<f64, NV>) {
+    check_sizes::<NQ, NV>();
+    let kx1 = *v;
+    let kv1 = accel(q, v);
+    let (x2, v2) = (kx1 * (0.5 * dt), v + kv1 * (0.5 * dt));
+    let kx2 = dexp_inv(&x2, &v2);
+    let kv2 = accel(&integrate(q, &x2, 1.0), &v2);
+    let (x3, v3) = (kx2 * (0.5 * dt), v + kv2 * (0.5 * dt));
+    let kx3 = dexp_inv(&x3, &v3);
+    let kv3 = accel(&integrate(q, &x3, 1.0), &v3);
+    let (x4, v4) = (kx3 * dt, v + kv3 * dt);
+    let kx4 = dexp_inv(&x4, &v4);
+    let kv4 = accel(&integrate(q, &x4, 1.0), &v4);
+    let xi = (kx1 + (kx2 + kx3) * 2.0 + kx4) * (dt / 6.0);
+    let v_next = v + (kv1 + (kv2 + kv3) * 2.0 + kv4) * (dt / 6.0);
+    (integrate(q, &xi, 1.0), v_next)
+}

@@ -33,7 +33,7 @@ use symdyn_runtime::floating::{
     self, center_of_mass, centroidal_momentum, centroidal_momentum_matrix, crba, fk_jacobian,
     forward_dynamics, generalized_gravity, kinetic_energy, potential_energy, rnea,
 };
-use symdyn_runtime::free_flyer::{difference, integrate, quaternion_norm_error};
+use symdyn_runtime::free_flyer::{difference, integrate, quaternion_norm_error, rkmk4_step};
 use symdyn_runtime::testing::{
     RandomRobotSpec, random_configuration, random_floating_model, random_model, rng,
 };
@@ -447,9 +447,10 @@ fn integrate_and_difference_are_inverse_on_the_manifold() {
     assert_eq!(integrate(&q, &SVector::<f64, 9>::zeros(), 1.0), q);
 }
 
-/// A free-flying robot with no gravity and no torques keeps its centroidal
-/// momentum, and with gravity gains exactly m g t of linear momentum: FD
-/// integrated by RK4 on the manifold.
+/// A free-flying robot with no torques keeps its angular momentum about the
+/// CoM and gains exactly m g t of linear momentum, and its energy: FD
+/// integrated by RKMK4 on the manifold. Errors are the method's, O(dt⁴):
+/// with dt = 1e-3 and |v| ~ 1 far below the tolerances.
 #[test]
 fn free_flight_conserves_momentum() {
     fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
@@ -465,21 +466,7 @@ fn free_flight_conserves_momentum() {
             forward_dynamics(model, &g, q, v, &zero).unwrap()
         };
         for _ in 0..steps {
-            // RK4 on the manifold (Crouch–Grossman-free, second order exact
-            // enough here): stages through integrate.
-            let k1v = f(&q, &v);
-            let k1q = v;
-            let q2 = integrate(&q, &k1q, 0.5 * dt);
-            let v2 = v + k1v * (0.5 * dt);
-            let k2v = f(&q2, &v2);
-            let q3 = integrate(&q, &v2, 0.5 * dt);
-            let v3 = v + k2v * (0.5 * dt);
-            let k3v = f(&q3, &v3);
-            let q4 = integrate(&q, &v3, dt);
-            let v4 = v + k3v * dt;
-            let k4v = f(&q4, &v4);
-            q = integrate(&q, &((k1q + v2 * 2.0 + v3 * 2.0 + v4) / 6.0), dt);
-            v += (k1v + k2v * 2.0 + k3v * 2.0 + k4v) * (dt / 6.0);
+            (q, v) = rkmk4_step(&q, &v, dt, f);
         }
         let t = dt * steps as f64;
         let h1 = centroidal_momentum(model, &q, &v);
@@ -509,4 +496,34 @@ fn free_flight_conserves_momentum() {
     for (model, _) in robots(16).into_iter().step_by(4) {
         dispatch_floating!(model.nv() - 6, check(&model, &mut r));
     }
+}
+
+/// RKMK4 is fourth order: halving the step divides the energy error by ~16.
+#[test]
+fn rkmk4_is_fourth_order() {
+    let mut r = rng(17);
+    let model = random_floating_model(&mut r, &RandomRobotSpec::tree(3));
+    let g = gravity();
+    let q0 = config::<10>(&mut r, &model);
+    let v0 = vector::<9>(&mut r, 3.0);
+    let zero = SVector::<f64, 9>::zeros();
+    let energy = |q: &SVector<f64, 10>, v: &SVector<f64, 9>| {
+        kinetic_energy(&model, q, v) + potential_energy::<10, 9>(&model, &g, q)
+    };
+    let e0 = energy(&q0, &v0);
+    let error = |dt: f64| {
+        let (mut q, mut v) = (q0, v0);
+        for _ in 0..(0.4 / dt).round() as usize {
+            (q, v) = rkmk4_step(&q, &v, dt, |q, v| {
+                forward_dynamics(&model, &g, q, v, &zero).unwrap()
+            });
+        }
+        (energy(&q, &v) - e0).abs()
+    };
+    let (coarse, fine) = (error(0.02), error(0.01));
+    let ratio = coarse / fine;
+    assert!(
+        ratio > 10.0 && ratio < 25.0,
+        "error {coarse:e} → {fine:e}, ratio {ratio}"
+    );
 }
