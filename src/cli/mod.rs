@@ -6,6 +6,7 @@ use symdyn::runtime::Model;
 mod args;
 mod circle;
 mod controller;
+mod drop;
 mod generate;
 mod identify;
 mod ik;
@@ -37,6 +38,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Identify the base inertial parameters: a simulated experiment, or --data CSV.
     Identify(identify::IdentifyArgs),
+    /// Drop the floating-base quadruped: free fall, momentum and energy against physics.
+    Drop(drop::DropArgs),
 }
 
 /// `--coriolis`: how the Coriolis matrix is formed.
@@ -122,6 +125,7 @@ fn read_model(
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Generate(a) => generate::run(a),
+        Command::Drop(a) => drop::run(a),
         Command::Info(a) => info::run(a),
         Command::Ik(a) => ik::run(a),
         Command::Circle(a) => circle::run(a),
