@@ -3,7 +3,7 @@
 //! continuous, prismatic, fixed joints merged, rotated inertias; every tip),
 //! interpreted numerically and compared with the generic floating-base
 //! reference (`symdyn_runtime::floating`) and with identities of mechanics
-//! (`RNE = M v̇ + C v + g` through `M`, `FD(ID) = v̇`, `A_G v` = the momentum
+//! (`RNE = M v̇ + C v + g`, `FD(ID) = v̇`, `A_G v` = the momentum
 //! summed body by body, `½ vᵀ M v` = kinetic energy). Emission itself is
 //! checked by the compiled bundled quadruped (tests/floating_robots.rs).
 //!

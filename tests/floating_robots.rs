@@ -311,3 +311,44 @@ fn floating_humanoid_expressions_match_the_generic_reference() {
         }
     }
 }
+
+/// The README's whole-body example, verbatim: feet Jacobians plus M and g
+/// give the stance's contact forces and joint torques. Checked: the feet
+/// carry the robot's weight, and the torques hold it (ID at rest with the
+/// contact forces added is zero on the base and τ on the joints).
+#[test]
+fn readme_whole_body_example() {
+    use symdyn_generated::quadruped as a1;
+    use symdyn_runtime::nalgebra::{SMatrix, SVector};
+
+    let mut q = [0.0; a1::NQ];
+    q[2] = 0.3; // trunk 0.3 m above the world origin
+    q[6] = 1.0; // orientation [qx qy qz qw] = identity
+    for leg in 0..4 {
+        q[8 + 3 * leg] = 0.8; // thigh
+        q[9 + 3 * leg] = -1.6; // calf
+    }
+    let m = SMatrix::<f64, { a1::NV }, { a1::NV }>::from_fn(|i, j| a1::mass_matrix(&q)[i][j]);
+    let g = SVector::<f64, { a1::NV }>::from(a1::gravity(&q));
+    // The feet's linear rows, world axes: 12 × NV.
+    let feet = [
+        a1::jacobian_fr_foot(&q),
+        a1::jacobian_fl_foot(&q),
+        a1::jacobian_rr_foot(&q),
+        a1::jacobian_rl_foot(&q),
+    ];
+    let jc = SMatrix::<f64, 12, { a1::NV }>::from_fn(|r, c| feet[r / 3][r % 3][c]);
+    // Standing still: g = Sᵀ τ + J_cᵀ f, the base unactuated. Its 6 rows give
+    // the contact forces (least norm), the joint rows the torques.
+    let jb = jc.fixed_columns::<6>(0).transpose(); // 6 × 12
+    let f = jb.pseudo_inverse(1e-12).unwrap() * g.fixed_rows::<6>(0);
+    let tau = g - jc.transpose() * f; // τ[0..6] ≈ 0: the base needs no push
+    let weight = a1::TOTAL_MASS * 9.81;
+    assert!((f[2] + f[5] + f[8] + f[11] - weight).abs() < 1e-9 * weight);
+    assert!(tau.fixed_rows::<6>(0).norm() < 1e-9 * weight);
+    // The same stance through the dynamics: M v̇ + g − J_cᵀ f − τ = 0 at v̇ = 0.
+    let zero = [0.0; a1::NV];
+    let id = SVector::<f64, { a1::NV }>::from(a1::inverse_dynamics(&q, &zero, &zero));
+    assert!((id - jc.transpose() * f - tau).norm() < 1e-9 * weight);
+    assert!(m.cholesky().is_some());
+}

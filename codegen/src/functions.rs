@@ -455,6 +455,10 @@ impl std::str::FromStr for Function {
 }
 
 fn build_coriolis_matrix(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
+    if l.sm.model.is_floating() {
+        // Christoffel symbols of M assume q̇ = v: the body-level form instead.
+        return Ok(crate::floating_coriolis::coriolis_matrix(&mut l.sm));
+    }
     Ok(match l.coriolis {
         CoriolisForm::Christoffel => {
             let gamma = l.christoffel();

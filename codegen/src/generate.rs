@@ -69,8 +69,7 @@ pub struct Options {
     /// `q` is `[x y z, qx qy qz qw, joints…]` (length `NQ`), `v` the base's
     /// spatial velocity in the base frame, linear first, then the joints'
     /// (length `NV`); poses and Jacobians are in the world frame, gravity too.
-    /// The functions are those of [`FLOATING_BASE_FUNCTIONS`], plus
-    /// `centroidal_momentum_matrix`.
+    /// The functions are those of [`FLOATING_BASE_FUNCTIONS`].
     pub floating_base: bool,
 }
 
@@ -81,6 +80,7 @@ pub const FLOATING_BASE_FUNCTIONS: &[Function] = &[
     Function::Jacobian,
     Function::FkJacobian,
     Function::MassMatrix,
+    Function::CoriolisMatrix,
     Function::Gravity,
     Function::InverseDynamics,
     Function::ForwardDynamics,

@@ -45,6 +45,7 @@ pub mod emit;
 pub mod energy;
 pub mod error;
 pub mod expr;
+pub mod floating_coriolis;
 pub mod forward_dynamics;
 pub mod functions;
 pub mod generate;

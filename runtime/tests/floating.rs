@@ -527,3 +527,47 @@ fn rkmk4_is_fourth_order() {
         "error {coarse:e} → {fine:e}, ratio {ratio}"
     );
 }
+
+/// The Coriolis matrix: `C v` is the bias without gravity, `Ṁ − 2C` is
+/// skew-symmetric (`Ṁ` by central differences along `q ⊕ v t`, step 1e-6:
+/// error ~1e-12·|M⃛|), and on a fixed base it is the Christoffel one.
+#[test]
+fn coriolis_matrix_identities() {
+    fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
+        let g = gravity();
+        for _ in 0..STATES {
+            let q = config::<NQ>(r, model);
+            let v = vector::<NV>(r, 2.0);
+            let c = floating::coriolis_matrix(model, &q, &v);
+            let bias = floating::nonlinear_effects(model, &g, &q, &v)
+                - generalized_gravity::<NQ, NV>(model, &g, &q);
+            assert_close(&(c * v), &bias, 1e-10, "C v");
+            let h = 1e-6;
+            let m_dot = (crba::<NQ, NV>(model, &integrate(&q, &v, h))
+                - crba::<NQ, NV>(model, &integrate(&q, &v, -h)))
+                / (2.0 * h);
+            let n = m_dot - c * 2.0;
+            assert_close(&n, &(-n.transpose()), 1e-7, "Ṁ − 2C skew");
+        }
+    }
+    let mut r = rng(18);
+    for (model, _) in robots(19).into_iter().step_by(2) {
+        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+    }
+    fn fixed<const N: usize>(model: &Model, r: &mut ChaCha8Rng) {
+        for _ in 0..STATES {
+            let q = vector::<N>(r, 2.0);
+            let v = vector::<N>(r, 2.0);
+            assert_close(
+                &floating::coriolis_matrix::<N, N>(model, &q, &v),
+                &symdyn_runtime::coriolis_matrix(model, &q, &v),
+                1e-10,
+                "fixed-base C",
+            );
+        }
+    }
+    for dof in 1..=5 {
+        let model = random_model(&mut r, &RandomRobotSpec::tree(dof));
+        symdyn_runtime::dispatch_dof!(dof, fixed::<N>(&model, &mut r));
+    }
+}

@@ -30,7 +30,7 @@ pub struct GenerateArgs {
     /// Floating base: a free-flyer at the root link. `q` starts with the base
     /// position and unit quaternion `[x y z, qx qy qz qw]` (world frame), `v`
     /// with the base's twist in the base frame, linear first; constants `NQ`
-    /// and `NV`; only fk/jacobian, M, g, ID, FD, energies and
+    /// and `NV`; only fk/jacobian, M, C, g, ID, FD, energies and
     /// centroidal_momentum_matrix are emitted.
     #[arg(long)]
     floating_base: bool,
