@@ -40,6 +40,18 @@ impl<const N: usize> GenericRobot<N> {
                 ),
             ));
         }
+        if model.is_floating() {
+            return Err(ModelError::new(
+                &model.source,
+                "robot",
+                ModelErrorKind::DofMismatch,
+                format!(
+                    "has a floating base (nq = {}, nv = {}); GenericRobot is for fixed bases: use symdyn_runtime::floating, whose functions take q and v of their own lengths",
+                    model.nq(),
+                    model.nv()
+                ),
+            ));
+        }
         if model.dof() != N {
             return Err(ModelError::new(
                 &model.source,

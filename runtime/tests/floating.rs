@@ -118,6 +118,8 @@ fn floating_model_structure() {
     .unwrap();
     assert!(!fixed.is_floating());
     assert_eq!(m.q_min().len(), m.nq());
+    let e = symdyn_runtime::GenericRobot::<10>::new(m.clone(), Some("base")).unwrap_err();
+    assert!(e.to_string().contains("floating base"), "{e}");
     assert_eq!(m.neutral()[6], 1.0);
 }
 
