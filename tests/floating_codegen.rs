@@ -10,6 +10,9 @@
 //! Tolerance: the two sides are the same quantities by different algorithms,
 //! in floating point; 1e-10 relative to the largest entry (rounding is 1e-14).
 
+// Index loops mirror the formulas (J[r][c], M[i][j]).
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{SMatrix, SVector, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

@@ -10,6 +10,9 @@
 //! central step h = 1e-6 have truncation h²/6 · |x⃛| < 1e-11 (|x⃛| ≲ 10 for
 //! links under 1 m) and rounding 1e-16/h = 1e-10, so 1e-8.
 
+// Index loops mirror the formulas (J[r][c], M[i][j]).
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{SMatrix, SVector, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

@@ -268,7 +268,9 @@ pub fn forward_dynamics<const NQ: usize, const NV: usize>(
     match Cholesky::new(m) {
         Some(c) => {
             let l = c.l_dirty();
-            if let Some(joint) = (0..NV).find(|&k| !(l[(k, k)] * l[(k, k)] > tolerance)) {
+            // A pivot at or below the tolerance, or NaN, is singular.
+            let singular = |p: f64| p <= tolerance || p.is_nan();
+            if let Some(joint) = (0..NV).find(|&k| singular(l[(k, k)] * l[(k, k)])) {
                 return Err(ForwardDynamicsError::SingularMassMatrix {
                     joint,
                     pivot: l[(joint, joint)] * l[(joint, joint)],

@@ -26,6 +26,9 @@
 //! truncation `O(h²)` times third derivatives of order 1–100 here, derived
 //! where used.
 
+// Index loops mirror the formulas (J[r][c], M[i][j]).
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{SMatrix, SVector, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

@@ -168,8 +168,8 @@ pub fn run(a: DropArgs) -> Result<(), CliError> {
         .max(1e-300);
     let (mut dp, mut dk, mut de): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for s in &samples {
-        for i in 0..3 {
-            dp = dp.max((s.p[i] - first.p[i] - m * g[i] * s.t).abs());
+        for (i, gi) in g.iter().enumerate() {
+            dp = dp.max((s.p[i] - first.p[i] - m * gi * s.t).abs());
             dk = dk.max((s.k[i] - first.k[i]).abs());
         }
         de = de.max((s.energy - first.energy).abs());
