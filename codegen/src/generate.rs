@@ -892,6 +892,7 @@ mod tests {
         let every: Vec<&str> = Function::ALL
             .iter()
             .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
+            .filter(|f| !FLOATING_BASE_ONLY.contains(f))
             .map(|f| f.name())
             .collect();
         assert_eq!(names, every);

@@ -341,7 +341,8 @@ impl Model {
     /// The constraint of the mimic joints as an affine map from this model's
     /// coordinates to those of [`Model::without_mimics`]:
     /// `q_full = S q + b` and `v_full = S v`. Returns `S` row-major
-    /// (`full nv` rows × `nv` columns) and `b`.
+    /// (`full nv` rows × `nv` columns) and `b`. For a fixed base (one row per
+    /// body, `nq = nv`).
     pub fn mimic_map(&self) -> (Vec<Vec<f64>>, Vec<f64>) {
         let rows = self.bodies();
         let mut s = vec![vec![0.0; self.nv()]; rows];
