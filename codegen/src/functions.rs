@@ -51,6 +51,9 @@ pub enum Needs {
     /// Derivatives of the dynamics: emitted with
     /// [`Options::derivatives`](crate::Options::derivatives) on.
     DynamicsDerivatives,
+    /// Inertial data of a floating base (`centroidal_momentum_matrix`):
+    /// emitted with [`Options::floating_base`](crate::Options::floating_base) on.
+    FloatingBase,
 }
 
 /// One generated function: its name, signature, documentation and builder.
@@ -404,7 +407,7 @@ functions! {
     CentroidalMomentumMatrix => {
         name: "centroidal_momentum_matrix",
         scope: Scope::Robot,
-        needs: Needs::Dynamics,
+        needs: Needs::FloatingBase,
         args: Q,
         shape: &[&[Dim::Lit(6), Dim::Nv]],
         doc: &[

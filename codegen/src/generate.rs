@@ -89,9 +89,6 @@ pub const FLOATING_BASE_FUNCTIONS: &[Function] = &[
     Function::CentroidalMomentumMatrix,
 ];
 
-/// Functions of the table only a floating base gets.
-const FLOATING_BASE_ONLY: &[Function] = &[Function::CentroidalMomentumMatrix];
-
 /// How `coriolis_matrix` is built; both give the Christoffel-consistent `C`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum CoriolisForm {
@@ -416,13 +413,7 @@ pub fn lower_with<'m>(
     let table = Function::ALL
         .iter()
         .filter(|f| !opts.skip.contains(f))
-        .filter(|f| {
-            if opts.floating_base {
-                FLOATING_BASE_FUNCTIONS.contains(f)
-            } else {
-                !FLOATING_BASE_ONLY.contains(f)
-            }
-        })
+        .filter(|f| !opts.floating_base || FLOATING_BASE_FUNCTIONS.contains(f))
         .map(|f| f.def());
     let defs: Vec<&FunctionDef> = table
         .chain(extra)
@@ -432,6 +423,7 @@ pub fn lower_with<'m>(
             Needs::Parameters => opts.dynamics && opts.parameters,
             Needs::KinematicDerivatives => opts.derivatives,
             Needs::DynamicsDerivatives => opts.dynamics && opts.derivatives,
+            Needs::FloatingBase => opts.dynamics && opts.floating_base,
         })
         .collect();
     debug_assert_eq!(FUNCTIONS.len(), Function::ALL.len());
@@ -892,7 +884,6 @@ mod tests {
         let every: Vec<&str> = Function::ALL
             .iter()
             .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
-            .filter(|f| !FLOATING_BASE_ONLY.contains(f))
             .map(|f| f.name())
             .collect();
         assert_eq!(names, every);
