@@ -458,6 +458,8 @@ fn emit(
     lanes: Option<usize>,
 ) -> (Vec<syn::Item>, FnStats) {
     let batched = lanes.is_some();
+    // How `Nq`/`Nv` are spelled (`sizes` is shadowed by the shapes below).
+    let dims = *sizes;
     // Element type of argument and result arrays.
     let elem = if batched {
         quote!([f64; LANES])
@@ -518,13 +520,13 @@ fn emit(
             } else {
                 format_ident!("_{}", a.name())
             };
-            let len = a.len().tokens();
+            let len = a.len().tokens_in(&dims);
             quote!(#n: &[#elem; #len])
         })
         .collect();
     let array_ty = |shape: &[Dim]| {
         shape.iter().rev().fold(elem.clone(), |inner, d| {
-            let d = d.tokens();
+            let d = d.tokens_in(&dims);
             quote!([#inner; #d])
         })
     };
@@ -655,15 +657,15 @@ fn emit(
         .iter()
         .map(|&a| {
             let n = a.ident();
-            let len = a.len().tokens();
+            let len = a.len().tokens_in(&dims);
             quote!(#n: &[#elem; #len])
         })
         .collect();
     let call_args: Vec<Ident> = spec.args.iter().map(|&a| a.ident()).collect();
     let nq_len = match n_slots_trig - nq {
-        0 => Dim::Nq.tokens(),
+        0 => Dim::Nq.tokens_in(&dims),
         extra => {
-            let nq = Dim::Nq.tokens();
+            let nq = Dim::Nq.tokens_in(&dims);
             let extra = Literal::usize_unsuffixed(extra);
             quote!(#nq + #extra)
         }

@@ -24,6 +24,9 @@ pub enum GenerateErrorKind {
     SingularMassMatrix,
     /// An option out of range ([`Options::lanes`](crate::Options::lanes) not 2, 4 or 8).
     InvalidOption,
+    /// Options that do not go together, or with the model (a floating base
+    /// asked of a model loaded with a fixed one, and the reverse).
+    Unsupported,
     /// A bug in the generator (the emitted module does not parse).
     Internal,
 }

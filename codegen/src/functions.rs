@@ -53,6 +53,9 @@ pub enum Needs {
     /// Derivatives of the dynamics: emitted with
     /// [`Options::derivatives`](crate::Options::derivatives) on.
     DynamicsDerivatives,
+    /// Inertial data of a floating base (`centroidal_momentum_matrix`):
+    /// emitted with [`Options::floating_base`](crate::Options::floating_base) on.
+    FloatingBase,
 }
 
 /// One generated function: its name, signature, documentation and builder.
@@ -397,6 +400,23 @@ functions! {
         ],
         build: build_forward_dynamics_with,
     },
+    /// `centroidal_momentum_matrix` (floating base only).
+    CentroidalMomentumMatrix => {
+        name: "centroidal_momentum_matrix",
+        scope: Scope::Robot,
+        needs: Needs::FloatingBase,
+        args: Q,
+        shape: &[&[Dim::Lit(6), Dim::Nv]],
+        doc: &[
+            " Centroidal momentum matrix `A_G(q)` (Orin & Goswami): `h_G = A_G v` is the",
+            " linear momentum and the angular momentum about the centre of mass, world axes,",
+            " `[px py pz, kx ky kz]`. From the base rows of `M`, moved to the CoM.",
+        ],
+        build: |l, _| {
+            let m = l.mass_matrix();
+            Ok(crate::centroidal::centroidal_momentum_matrix(&mut l.sm, &m))
+        },
+    },
 }
 
 impl Function {
@@ -435,6 +455,10 @@ impl std::str::FromStr for Function {
 }
 
 fn build_coriolis_matrix(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
+    if l.sm.model.is_floating() {
+        // Christoffel symbols of M assume q̇ = v: the body-level form instead.
+        return Ok(crate::floating_coriolis::coriolis_matrix(&mut l.sm));
+    }
     let form = match l.coriolis {
         CoriolisForm::Auto => l.choose_coriolis().form,
         form => form,

@@ -33,6 +33,54 @@ impl<'m> SymJoint<'m> {
         g.compose(&origin, &motion)
     }
 
+    /// True for the free-flyer root of a floating base, whose six velocity
+    /// coordinates the algorithms treat as a block (`S = 1₆`, parent the world).
+    pub fn is_free_flyer(&self) -> bool {
+        self.joint.kind == JointKind::FreeFlyer
+    }
+
+    /// The free-flyer's part of a velocity-sized vector as a motion: `v` is
+    /// `[vx vy vz, wx wy wz]`, linear first, so `S v = (v[3..6], v[0..3])`.
+    pub fn free_motion(&self, v: &[Id]) -> SymMotion {
+        let k = self.joint.idx_v;
+        SymMotion {
+            angular: [v[k + 3], v[k + 4], v[k + 5]],
+            linear: [v[k], v[k + 1], v[k + 2]],
+        }
+    }
+
+    /// `Sᵀ f` for the free-flyer: the force in the velocity order, `[f, n]`.
+    pub fn free_components(f: &SymForce) -> [Id; 6] {
+        [
+            f.linear[0],
+            f.linear[1],
+            f.linear[2],
+            f.angular[0],
+            f.angular[1],
+            f.angular[2],
+        ]
+    }
+
+    /// The free-flyer's six motion columns (unit linear, then unit angular).
+    pub fn free_columns(g: &mut Graph) -> [SymMotion; 6] {
+        let (zero, one) = (g.zero(), g.one());
+        std::array::from_fn(|k| {
+            let mut e = [zero; 3];
+            e[k % 3] = one;
+            if k < 3 {
+                SymMotion {
+                    angular: [zero; 3],
+                    linear: e,
+                }
+            } else {
+                SymMotion {
+                    angular: e,
+                    linear: [zero; 3],
+                }
+            }
+        })
+    }
+
     /// The coordinate of this joint whose rate drives it, and the factor:
     /// `(idx_v, 1)`, or `(source idx_v, multiplier)` for a mimic joint.
     pub fn driver(&self) -> (usize, f64) {
@@ -63,11 +111,15 @@ impl<'m> SymJoint<'m> {
 
     /// The configuration map: joint frame → body frame.
     fn joint_motion(&self, g: &mut Graph, q: &[Id]) -> SymTransform {
+        if self.joint.kind == JointKind::FreeFlyer {
+            return free_flyer_pose(g, &q[self.joint.q_range()]);
+        }
         let axis = &self.joint.axis;
         let (x, offset) = self.position(g, q);
         let one = g.one();
         let zero = g.zero();
         match self.joint.kind {
+            JointKind::FreeFlyer => unreachable!("handled above"),
             JointKind::Prismatic => {
                 let a = g.v3c(axis);
                 let b = g.constant(offset);
@@ -178,5 +230,30 @@ impl<'m> SymJoint<'m> {
                 linear: g.vscale(c.mass, &axis),
             }
         }
+    }
+}
+
+/// The free-flyer's pose `(R(quat), p)` from `[x y z, qx qy qz qw]`: the
+/// quaternion by the unit formula (as `symdyn_model::quaternion_to_rotation`),
+/// taken as given and without a branch.
+pub fn free_flyer_pose(g: &mut Graph, q: &[Id]) -> SymTransform {
+    let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
+    let two = g.constant(2.0);
+    let one = g.one();
+    let (tx, ty, tz) = (g.mul(two, x), g.mul(two, y), g.mul(two, z));
+    let (twx, twy, twz) = (g.mul(tx, w), g.mul(ty, w), g.mul(tz, w));
+    let (txx, txy, txz) = (g.mul(tx, x), g.mul(ty, x), g.mul(tz, x));
+    let (tyy, tyz, tzz) = (g.mul(ty, y), g.mul(tz, y), g.mul(tz, z));
+    let d0 = g.add(tyy, tzz);
+    let d1 = g.add(txx, tzz);
+    let d2 = g.add(txx, tyy);
+    let r = [
+        [g.sub(one, d0), g.sub(txy, twz), g.add(txz, twy)],
+        [g.add(txy, twz), g.sub(one, d1), g.sub(tyz, twx)],
+        [g.sub(txz, twy), g.add(tyz, twx), g.sub(one, d2)],
+    ];
+    SymTransform {
+        r,
+        p: [q[0], q[1], q[2]],
     }
 }

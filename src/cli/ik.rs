@@ -46,7 +46,7 @@ enum SolverKind {
                         output) are in radians (metres for prismatic joints)."
 )]
 pub struct IkArgs {
-    /// A bundled robot: planar2r, ur5e, panda, awkward, hobby5.
+    /// A bundled robot: planar2r, ur5e, panda, awkward, hobby5, quadruped.
     #[arg(long, conflicts_with = "urdf", required_unless_present = "urdf")]
     robot: Option<String>,
     /// A URDF file (any robot up to 16 DoF).

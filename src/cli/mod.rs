@@ -7,6 +7,7 @@ mod args;
 mod circle;
 mod controller;
 mod eval;
+mod drop;
 mod generate;
 mod identify;
 mod ik;
@@ -44,6 +45,8 @@ enum Command {
     Identify(identify::IdentifyArgs),
     /// Optimise a torque-limited point-to-point move by iLQR on the exact step derivatives.
     Ilqr(ilqr::IlqrArgs),
+    /// Drop the floating-base quadruped: free fall, momentum and energy against physics.
+    Drop(drop::DropArgs),
 }
 
 /// `--coriolis`: how the Coriolis matrix is formed.
@@ -83,7 +86,18 @@ pub fn load_model_strict(
     path: Option<&std::path::Path>,
     strict: bool,
 ) -> Result<Model, CliError> {
-    let model = read_model(robot, path)?;
+    load_model_base(robot, path, strict, symdyn::model::Base::Fixed)
+}
+
+/// [`load_model_strict`] with the given base (a free-flyer at the root link
+/// for [`Base::Floating`](symdyn::model::Base::Floating)).
+pub fn load_model_base(
+    robot: Option<&str>,
+    path: Option<&std::path::Path>,
+    strict: bool,
+    base: symdyn::model::Base,
+) -> Result<Model, CliError> {
+    let model = read_model(robot, path, base)?;
     if !strict {
         for w in model.warnings() {
             eprintln!("warning: {w}");
@@ -92,7 +106,11 @@ pub fn load_model_strict(
     Ok(model)
 }
 
-fn read_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Model, CliError> {
+fn read_model(
+    robot: Option<&str>,
+    path: Option<&std::path::Path>,
+    base: symdyn::model::Base,
+) -> Result<Model, CliError> {
     match (robot, path) {
         (Some(name), None) => {
             let (file, text) = symdyn::generated::bundled_urdf(name).ok_or_else(|| {
@@ -105,9 +123,9 @@ fn read_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Mod
                     names.join(", ")
                 )
             })?;
-            Ok(Model::from_urdf_str(text, file)?)
+            Ok(Model::from_urdf_str_with_base(text, file, base)?)
         }
-        (None, Some(p)) => Ok(Model::from_urdf_file(p)?),
+        (None, Some(p)) => Ok(Model::from_urdf_file_with_base(p, base)?),
         (None, None) => Err("name a robot: --robot NAME or a URDF file".into()),
         (Some(_), Some(_)) => Err("give either --robot or a URDF file, not both".into()),
     }
@@ -117,6 +135,7 @@ fn read_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Mod
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Generate(a) => generate::run(a),
+        Command::Drop(a) => drop::run(a),
         Command::Info(a) => info::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Ik(a) => ik::run(a),
