@@ -20,7 +20,8 @@ use crate::kinematics::SymModel;
 use crate::params::InertialParams;
 use crate::signature::{Arg, Dim};
 use crate::{
-    CoriolisChoice, CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea, rnea_derivatives,
+    CoriolisChoice, CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea,
+    rnea_derivatives,
 };
 
 /// Computes a function's outputs, flattened row-major in the order of its
