@@ -137,3 +137,34 @@ pub fn parse_lanes(s: &str) -> Result<usize, String> {
         Err(e) => Err(format!("{e}")),
     }
 }
+
+/// Writes the CSV `out` atomically: `fill` writes the records into a
+/// temporary file beside `out`, which is then renamed over it, so a failure
+/// never leaves half a file (the temporary is removed).
+pub fn write_csv_atomically(
+    out: &Path,
+    fill: impl FnOnce(&mut csv::Writer<std::fs::File>) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    let dir = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let tmp = dir.join(format!(
+        ".{}.tmp",
+        out.file_name()
+            .map(|f| f.to_string_lossy())
+            .unwrap_or_default()
+    ));
+    let write = || -> Result<(), CliError> {
+        let mut w = csv::Writer::from_path(&tmp)
+            .map_err(|e| format!("{}: cannot write {}: {e}", out.display(), tmp.display()))?;
+        fill(&mut w)?;
+        w.flush()?;
+        Ok(())
+    };
+    if let Err(e) = write() {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    std::fs::rename(&tmp, out).map_err(|e| format!("{}: cannot write: {e}", out.display()).into())
+}

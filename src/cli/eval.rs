@@ -18,7 +18,7 @@ use symdyn::generated::{panda_lanes, ur5e_lanes};
 use symdyn::runtime::batch::{Lanes, par_eval};
 
 use super::CliError;
-use super::args::check_out_file;
+use super::args::{check_out_file, write_csv_atomically};
 
 #[derive(Args, Debug)]
 #[command(
@@ -307,33 +307,14 @@ fn with_module<const N: usize>(
     }
     let header = columns(a.function, joints);
     let out = &a.out;
-    // Into a temporary file beside the output, then renamed: never half a file.
-    let dir = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(
-        ".{}.tmp",
-        out.file_name()
-            .map(|f| f.to_string_lossy())
-            .unwrap_or_default()
-    ));
-    let write = || -> Result<(), CliError> {
-        let mut w = csv::Writer::from_path(&tmp)
-            .map_err(|e| format!("{}: cannot write {}: {e}", out.display(), tmp.display()))?;
+    write_csv_atomically(out, |w| {
         w.write_record(&header)?;
         for r in &results {
             // `{}` prints the shortest text that reads back as the same f64.
             w.write_record(output_row(a.function, r).iter().map(|v| v.to_string()))?;
         }
-        w.flush()?;
         Ok(())
-    };
-    if let Err(e) = write() {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    std::fs::rename(&tmp, out).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    })?;
     let mut err = std::io::stderr().lock();
     let per_state = if states.is_empty() {
         String::new()

@@ -16,7 +16,7 @@ use symdyn::runtime::ik::{
 };
 use symdyn::runtime::{GenericRobot, JointVector, Kinematics, RigidTransform, so3};
 
-use super::args::{check_out_file, check_positive};
+use super::args::{check_out_file, check_positive, write_csv_atomically};
 use super::task::{self, TaskKind};
 use super::{CliError, load_model};
 
@@ -474,20 +474,7 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
         })
         .collect();
     let elapsed = started.elapsed();
-    // Write to a temporary file beside the output and rename: never half a file.
-    let dir = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(
-        ".{}.tmp",
-        out.file_name()
-            .map(|f| f.to_string_lossy())
-            .unwrap_or_default()
-    ));
-    let write = || -> Result<(), CliError> {
-        let mut w = csv::Writer::from_path(&tmp)
-            .map_err(|e| format!("{}: cannot write {}: {e}", out.display(), tmp.display()))?;
+    write_csv_atomically(out, |w| {
         let mut header = vec!["converged", "iterations", "pos_err", "rot_err"];
         header.extend(robot.joint_names());
         w.write_record(&header)?;
@@ -502,14 +489,8 @@ fn batch<const N: usize, R: Kinematics<N> + Sync>(
             rec.extend(sol.q.iter().map(|v| v.to_string()));
             w.write_record(&rec)?;
         }
-        w.flush()?;
         Ok(())
-    };
-    if let Err(e) = write() {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    std::fs::rename(&tmp, out).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    })?;
     let failed: Vec<u64> = rows
         .iter()
         .zip(&results)
