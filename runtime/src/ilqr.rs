@@ -142,9 +142,17 @@ pub struct Ilqr<'s, 'p, P: ?Sized, const N: usize, const NX: usize> {
     mu: f64,
 }
 
+/// `(top, bottom)` as one vector.
+fn stack<const N: usize, const NX: usize>(
+    top: &JointVector<N>,
+    bottom: &JointVector<N>,
+) -> SVector<f64, NX> {
+    SVector::from_fn(|i, _| if i < N { top[i] } else { bottom[i - N] })
+}
+
 /// `(q, q̇)` as one vector.
 fn stacked<const N: usize, const NX: usize>(x: &State<N>) -> SVector<f64, NX> {
-    SVector::from_fn(|i, _| if i < N { x.q[i] } else { x.qd[i - N] })
+    stack(&x.q, &x.qd)
 }
 
 impl<'s, 'p, P, const N: usize, const NX: usize> Ilqr<'s, 'p, P, N, NX>
@@ -266,17 +274,11 @@ where
     fn backward(&mut self) -> bool {
         let p = &self.problem;
         let t_end = p.horizon;
-        let diag = |w: &JointVector<N>, v: &JointVector<N>| -> SVector<f64, NX> {
-            SVector::from_fn(|i, _| if i < N { w[i] } else { v[i - N] })
-        };
-        let goal = State {
-            t: 0.0,
-            q: p.goal,
-            qd: JointVector::zeros(),
-        };
-        let final_w = diag(&p.final_position_weight, &p.final_velocity_weight);
-        let run_w = diag(&p.position_weight, &p.velocity_weight);
-        let dx_end = stacked::<N, NX>(&self.x[t_end]) - stacked::<N, NX>(&goal);
+        // The goal at rest, as a state vector.
+        let goal: SVector<f64, NX> = stack(&p.goal, &JointVector::zeros());
+        let final_w: SVector<f64, NX> = stack(&p.final_position_weight, &p.final_velocity_weight);
+        let run_w: SVector<f64, NX> = stack(&p.position_weight, &p.velocity_weight);
+        let dx_end = stacked::<N, NX>(&self.x[t_end]) - goal;
         let mut vx: SVector<f64, NX> = final_w.component_mul(&dx_end);
         let mut vxx: SMatrix<f64, NX, NX> = SMatrix::from_diagonal(&final_w);
         for t in (0..t_end).rev() {
@@ -289,7 +291,7 @@ where
             let mut b = SMatrix::<f64, NX, N>::zeros();
             b.fixed_view_mut::<N, N>(0, 0).copy_from(&lin.dq_dtau);
             b.fixed_view_mut::<N, N>(N, 0).copy_from(&lin.dqd_dtau);
-            let dx = stacked::<N, NX>(&self.x[t]) - stacked::<N, NX>(&goal);
+            let dx = stacked::<N, NX>(&self.x[t]) - goal;
             let qx = run_w.component_mul(&dx) + a.transpose() * vx;
             let qu =
                 p.torque_weight.component_mul(&(self.u[t] - p.goal_torque)) + b.transpose() * vx;
