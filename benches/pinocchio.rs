@@ -8,12 +8,26 @@
 //! Without that variable (e.g. under a plain `cargo bench`) the bench says so
 //! and does nothing.
 //!
-//! For each robot (UR5e, Panda, the bundled humanoid, a random 32-joint
-//! chain) the harness loads the URDF with Pinocchio's parser and reads the
-//! input sets written here (`peers::Inputs`, fixed seed). Then:
+//! For each robot the harness loads the URDF with Pinocchio's parser and
+//! reads the input sets written here (fixed seed):
+//! - fixed base (`peers::Inputs`): UR5e, Panda, the bundled humanoid, a
+//!   random 32-joint chain;
+//! - floating base (`FloatingInputs`: unit quaternions, checked on both
+//!   sides): `quadruped_floating` and `humanoid_floating`, the bundled
+//!   quadruped and humanoid loaded by Pinocchio with
+//!   `urdf::buildModel(path, JointModelFreeFlyer(), model)` against the
+//!   modules `benches/build.rs` generates with `floating_base(true)`. The
+//!   conventions are the same (q = [x y z, qx qy qz qw, joints], v = [base
+//!   linear, base angular in the base frame, joints], τ's first six the base
+//!   wrench in the base frame), so every output is compared one to one.
+//!
+//! Filter: robots whose name contains any argument (`-- floating`).
+//! Then:
 //!
 //! 1. **Agreement** on all input sets, to `1e-9 · max(1, |Pinocchio|∞)`, per
-//!    function (`eval`), and joint order by name.
+//!    function (`eval`), and joint order by name (after Pinocchio's
+//!    `root_joint` on a floating base); a disagreement panics (non-zero exit)
+//!    before anything is timed.
 //! 2. **Timing**, alternating: for each function, [`ROUNDS`] rounds of one
 //!    batch of generated calls and one batch of Pinocchio calls (which goes
 //!    first alternates), each batch the same number of calls cycling through
@@ -25,14 +39,25 @@
 //! - `fk`: the first tip's pose; Pinocchio: its joint step
 //!   (`ForwardKinematicZeroStep`) on the joints supporting the tip only, and
 //!   the frame placement (the path to the tip, as the generated `fk`).
-//! - `fk_all` (several tips): every tip's pose; Pinocchio:
-//!   `forwardKinematics` (all joints) and `updateFramePlacement` per tip.
+//! - `fk_all` (several tips, fixed-base humanoid): every tip's pose;
+//!   Pinocchio: `forwardKinematics` (all joints) and `updateFramePlacement`
+//!   per tip.
+//! - `fk_feet` (floating base): every foot's world pose, generated: one
+//!   `fk_<foot>` call per foot (each from q, base pose included; inlined, so
+//!   the compiler may share the base rotation between them); Pinocchio: its
+//!   joint step on the union of the joints supporting the feet (free-flyer
+//!   included; on the humanoid the two legs, not the arms and head), then the
+//!   frame placement of each foot.
 //! - `jacobian`: `computeFrameJacobian(.., LOCAL_WORLD_ALIGNED)` (rows `[v; ω]`
 //!   at the tip origin in base axes, as symdyn's); includes its kinematics.
 //! - `mass_matrix`: `crba` (Pinocchio fills the upper triangle only; the check
 //!   symmetrises it outside the timed call).
 //! - `gravity`: `computeGeneralizedGravity`; `inverse_dynamics`: `rnea`;
-//!   `forward_dynamics`: `aba`; `coriolis_matrix`: `computeCoriolisMatrix`.
+//!   `forward_dynamics`: `aba` (on a floating base: free flight);
+//!   `coriolis_matrix`: `computeCoriolisMatrix` (on a floating base the
+//!   generated C is the body-level factorisation, not Christoffel symbols).
+//! - `centroidal_momentum_matrix` (floating base): `computeCentroidalMap`
+//!   (A_G, rows linear then angular momentum about the CoM, world axes).
 //! - With `--derivatives --parameters` (UR5e, Panda: `benches/build.rs`):
 //!   `gravity_derivatives`: `computeGeneralizedGravityDerivatives`;
 //!   `inverse_dynamics_derivatives`: `computeRNEADerivatives` (∂τ/∂q, ∂τ/∂q̇);
@@ -46,7 +71,9 @@ use std::path::Path;
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::time::Instant;
 
+use rand::Rng;
 use symdyn::runtime::Model;
+use symdyn::runtime::{Base, testing};
 
 #[path = "support/peers.rs"]
 mod peers;
@@ -70,6 +97,15 @@ mod chain32 {
     include!(concat!(env!("OUT_DIR"), "/chain32.rs"));
 }
 
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
+mod quadruped_floating {
+    include!(concat!(env!("OUT_DIR"), "/quadruped_floating.rs"));
+}
+#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]
+mod humanoid_floating {
+    include!(concat!(env!("OUT_DIR"), "/humanoid_floating.rs"));
+}
+
 /// Alternating rounds per function.
 const ROUNDS: usize = 15;
 /// Target length of one batch, ns.
@@ -83,8 +119,9 @@ struct Harness {
 }
 
 impl Harness {
-    fn spawn(exe: &str, urdf: &str, inputs: &Path, tips: &[&str]) -> Self {
+    fn spawn(exe: &str, free_flyer: bool, urdf: &str, inputs: &Path, tips: &[&str]) -> Self {
         let mut child = Command::new(exe)
+            .args(free_flyer.then_some("--free-flyer"))
             .arg(urdf)
             .arg(inputs)
             .arg(tips.join(","))
@@ -136,11 +173,18 @@ impl Drop for Harness {
     }
 }
 
-/// Writes the input sets as the harness reads them (`{:e}` round-trips).
-fn write_inputs<const N: usize>(path: &Path, inp: &Inputs<N>) {
-    let mut s = format!("{N} {NI}\n");
+/// Writes the input sets as the harness reads them (`{:e}` round-trips):
+/// a line `NQ NV SETS`, then per set q, q̇ (or v), q̈, τ.
+fn write_inputs<const NQ: usize, const NV: usize>(
+    path: &Path,
+    q: &[[f64; NQ]],
+    qd: &[[f64; NV]],
+    qdd: &[[f64; NV]],
+    tau: &[[f64; NV]],
+) {
+    let mut s = format!("{NQ} {NV} {NI}\n");
     for i in 0..NI {
-        for v in [&inp.q[i], &inp.qd[i], &inp.qdd[i], &inp.tau[i]] {
+        for v in [&q[i][..], &qd[i], &qdd[i], &tau[i]] {
             for x in v {
                 s.push_str(&format!("{x:e} "));
             }
@@ -148,6 +192,48 @@ fn write_inputs<const N: usize>(path: &Path, inp: &Inputs<N>) {
         s.push('\n');
     }
     std::fs::write(path, s).unwrap();
+}
+
+/// Inputs of a floating-base robot, as the generated floating modules take
+/// them: q = [x y z, qx qy qz qw, joints] with a unit quaternion uniform on
+/// S³ (`symdyn_runtime::testing::random_configuration`: base position and
+/// joints uniform in [−1, 1]), v, v̇ uniform in [−1, 1], τ in [−5, 5] (the
+/// fixed-base inputs' ranges).
+struct FloatingInputs<const NQ: usize, const NV: usize> {
+    q: Vec<[f64; NQ]>,
+    qd: Vec<[f64; NV]>,
+    qdd: Vec<[f64; NV]>,
+    tau: Vec<[f64; NV]>,
+}
+
+impl<const NQ: usize, const NV: usize> FloatingInputs<NQ, NV> {
+    fn new(model: &Model, seed: u64) -> Self {
+        let mut r = testing::rng(seed);
+        let mut inp = Self {
+            q: vec![],
+            qd: vec![],
+            qdd: vec![],
+            tau: vec![],
+        };
+        for _ in 0..NI {
+            let q: [f64; NQ] = testing::random_configuration(&mut r, model, 1.0)
+                .try_into()
+                .expect("NQ coordinates");
+            let norm = q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!(
+                (norm - 1.0).abs() < 1e-12,
+                "base quaternion of norm {norm}, not unit"
+            );
+            inp.q.push(q);
+            inp.qd
+                .push(std::array::from_fn(|_| r.random_range(-1.0..1.0)));
+            inp.qdd
+                .push(std::array::from_fn(|_| r.random_range(-1.0..1.0)));
+            inp.tau
+                .push(std::array::from_fn(|_| r.random_range(-5.0..5.0)));
+        }
+        inp
+    }
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -371,8 +457,8 @@ macro_rules! robot {
         let inp = Inputs::<N>::new(&model, 0x5eed);
         let path =
             Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
-        write_inputs(&path, &inp);
-        let mut pin = Harness::spawn($exe, &urdf, &path, &$g::TIP_LINKS);
+        write_inputs(&path, &inp.q, &inp.qd, &inp.qdd, &inp.tau);
+        let mut pin = Harness::spawn($exe, false, &urdf, &path, &$g::TIP_LINKS);
         let names = pin.ask("names");
         let names: Vec<&str> = names.split_whitespace().collect();
         assert_eq!(names, $g::JOINT_NAMES, "{}: joint order", $robot);
@@ -382,6 +468,66 @@ macro_rules! robot {
         extras!($extras, cases, &inp);
         compare($robot, &mut pin, cases, $rows);
     }};
+}
+
+/// A floating-base robot: the same URDF loaded by Pinocchio with a
+/// `JointModelFreeFlyer` root, against the module generated with
+/// `floating_base(true)` (`benches/build.rs`); `$feet` returns every foot's
+/// pose (`fk_feet`).
+macro_rules! floating_robot {
+    ($exe:expr, $rows:expr, $robot:literal, $urdf:expr, $g:ident, $feet:ident) => {{
+        const NQ: usize = $g::NQ;
+        const NV: usize = $g::NV;
+        let urdf: String = $urdf;
+        let model = Model::from_urdf_file_with_base(&urdf, Base::Floating).unwrap();
+        let inp = FloatingInputs::<NQ, NV>::new(&model, 0x5eed);
+        let path =
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
+        write_inputs(&path, &inp.q, &inp.qd, &inp.qdd, &inp.tau);
+        let mut pin = Harness::spawn($exe, true, &urdf, &path, &$g::TIP_LINKS);
+        let names = pin.ask("names");
+        let names: Vec<&str> = names.split_whitespace().collect();
+        assert_eq!(names[0], "root_joint", "{}: Pinocchio's free-flyer", $robot);
+        assert_eq!(names[1..], $g::JOINT_NAMES, "{}: joint order", $robot);
+        let mut cases = core_cases!($g, &inp);
+        let inp = &inp;
+        cases.insert(
+            1,
+            Case {
+                function: "fk_feet",
+                run: Box::new(|i| {
+                    black_box($feet(black_box(&inp.q[i])));
+                }),
+                output: Box::new(|i| $feet(&inp.q[i]).iter().flat_map(flat).collect()),
+            },
+        );
+        cases.push(Case {
+            function: "centroidal_momentum_matrix",
+            run: Box::new(|i| {
+                black_box($g::centroidal_momentum_matrix(black_box(&inp.q[i])));
+            }),
+            output: Box::new(|i| flat(&$g::centroidal_momentum_matrix(&inp.q[i]))),
+        });
+        compare($robot, &mut pin, cases, $rows);
+    }};
+}
+
+/// The quadruped's four feet, world frame.
+fn quadruped_feet(q: &[f64; quadruped_floating::NQ]) -> [[[f64; 4]; 4]; 4] {
+    [
+        quadruped_floating::fk_fr_foot(q),
+        quadruped_floating::fk_fl_foot(q),
+        quadruped_floating::fk_rr_foot(q),
+        quadruped_floating::fk_rl_foot(q),
+    ]
+}
+
+/// The humanoid's two feet (ankle pitch links), world frame.
+fn humanoid_feet(q: &[f64; humanoid_floating::NQ]) -> [[[f64; 4]; 4]; 2] {
+    [
+        humanoid_floating::fk_left_ankle_pitch_link(q),
+        humanoid_floating::fk_right_ankle_pitch_link(q),
+    ]
 }
 
 /// `fk_all` for a robot with several tips (`$f` returns every tip's pose).
@@ -430,8 +576,12 @@ fn main() {
         return;
     };
     let exe = exe.into_string().expect("harness path");
-    let only = std::env::args().skip(1).find(|a| !a.starts_with('-'));
-    let want = |r: &str| only.as_deref().is_none_or(|o| r.contains(o));
+    // Robots whose name contains any argument (all without one).
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let want = |r: &str| only.is_empty() || only.iter().any(|o| r.contains(o.as_str()));
     assert_eq!(humanoid::TIP_LINKS.len(), 5);
     let mut rows = Vec::new();
     if want("ur5e") {
@@ -470,6 +620,26 @@ fn main() {
     if want("chain32") {
         let urdf = concat!(env!("OUT_DIR"), "/chain32.urdf").to_owned();
         robot!(&exe, &mut rows, "chain32", urdf, chain32, none, none);
+    }
+    if want("quadruped_floating") {
+        floating_robot!(
+            &exe,
+            &mut rows,
+            "quadruped_floating",
+            peers::urdf_path("quadruped"),
+            quadruped_floating,
+            quadruped_feet
+        );
+    }
+    if want("humanoid_floating") {
+        floating_robot!(
+            &exe,
+            &mut rows,
+            "humanoid_floating",
+            peers::urdf_path("humanoid"),
+            humanoid_floating,
+            humanoid_feet
+        );
     }
     println!(
         "\n| robot | function | generated ns | Pinocchio ns | Pinocchio ÷ generated (median) | range over {ROUNDS} rounds |"

@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
 # Pinocchio as a benchmark peer, in one command:
 #
-#   scripts/pinocchio.sh [ROBOT]        # ROBOT: ur5e, panda, humanoid or chain32 (default: all)
+#   scripts/pinocchio.sh [ROBOT...]
+#
+# ROBOT: ur5e, panda, humanoid, chain32 (fixed base), quadruped_floating,
+# humanoid_floating (a free-flyer root: Pinocchio's JointModelFreeFlyer
+# against the module generated with --floating-base). A robot runs when its
+# name contains any ROBOT argument (`humanoid` selects both humanoids,
+# `floating` both floating-base robots); default: all.
 #
 # 1. installs the `pin` 4.1.0 wheel from PyPI (with its cmeel-* dependencies,
 #    and the Eigen and urdfdom headers the wheel leaves out) into a virtualenv
@@ -12,6 +18,7 @@
 #    SYMDYN_PINOCCHIO_HARNESS pointing at the harness: the same URDFs and
 #    inputs on both sides, agreement checked first, then alternating timed
 #    batches (see benches/pinocchio.rs). Output: the table on stdout.
+#    Fails (non-zero) if the two disagree on any input.
 #
 # Skips (exit status 0, with a message) when python3 -m venv, the wheel or a
 # C++ compiler is not available. Environment: CXX (default g++), PYTHON

@@ -1,17 +1,23 @@
 // Pinocchio side of `benches/pinocchio.rs`: loads a URDF with Pinocchio's
-// parser, reads the input sets the Rust side wrote, and answers commands on
-// stdin, one per line, so that the Rust side can check agreement first and
-// then alternate timed batches of both libraries in one run:
+// parser (fixed base, or with a free-flyer root joint), reads the input sets
+// the Rust side wrote, and answers commands on stdin, one per line, so that
+// the Rust side can check agreement first and then alternate timed batches of
+// both libraries in one run:
 //
 //   names                 joint names in Pinocchio's order, one line
 //   eval FUNCTION I       FUNCTION's output on input set I, one line
 //   time FUNCTION ITERS   ITERS calls cycling through the input sets: total ns
 //   quit
 //
-// Usage: harness URDF INPUTS TIP[,TIP...]. INPUTS: a line "N SETS", then per
-// set one line of 4N numbers q, q̇, q̈, τ (angles for every joint; a
-// continuous joint, two coordinates cos/sin in Pinocchio, is converted here).
-// Matrices are printed row-major, %.17g.
+// Usage: harness [--free-flyer] URDF INPUTS TIP[,TIP...]. With --free-flyer
+// the model is built with `urdf::buildModel(URDF, JointModelFreeFlyer(), ..)`,
+// whose conventions are symdyn's floating base: q = [x y z, qx qy qz qw,
+// joints], v = [base linear, base angular, both in the base frame; joints].
+// INPUTS: a line "NQ NV SETS", then per set one line of NQ + 3 NV numbers
+// q, v, v̇, τ in symdyn's coordinates: the free-flyer's 7 (the quaternion must
+// be unit: checked here) and one angle per joint (a continuous joint, two
+// coordinates cos/sin in Pinocchio, is converted here). Matrices are printed
+// row-major, %.17g.
 //
 // Built by scripts/pinocchio.sh against the `pin` wheel from PyPI, -O3
 // -march=native, with the algorithms compiled here (not the wheel's
@@ -26,6 +32,7 @@
 
 #include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
@@ -66,6 +73,8 @@ static Model *pmodel;
 static Data *data;
 static std::vector<Set> sets;
 static std::vector<FrameIndex> tips;
+// The joints supporting any tip, in Pinocchio's (topological) order.
+static std::vector<JointIndex> tip_joints;
 static MatrixXd J, dg;
 
 // Forward kinematics of the joints supporting the first tip only (the path
@@ -80,6 +89,16 @@ static void fk_path(const VectorXd &q) {
     Step::run(model.joints[j], data->joints[j], Step::ArgsType(model, *data, q));
   }
   data->oMf[f] = data->oMi[parent] * model.frames[f].placement;
+}
+
+// Forward kinematics of the joints supporting any tip (the union of their
+// paths, as the generated `fk_<tip>` of every tip compute between them), then
+// every tip's frame placement.
+static void fk_tips(const VectorXd &q) {
+  const Model &model = *pmodel;
+  typedef impl::ForwardKinematicZeroStep<double, 0, JointCollectionDefaultTpl, VectorXd> Step;
+  for (JointIndex j : tip_joints) Step::run(model.joints[j], data->joints[j], Step::ArgsType(model, *data, q));
+  for (FrameIndex f : tips) data->oMf[f] = data->oMi[model.frames[f].parentJoint] * model.frames[f].placement;
 }
 
 static void row_major(std::ostringstream &o, const MatrixXd &m) {
@@ -101,6 +120,8 @@ static void row_major(std::ostringstream &o, const MatrixXd &m) {
       for (FrameIndex f : tips) { updateFramePlacement(model, d, f); keep(d.oMf[f]); } \
     },                                                                                 \
     { for (FrameIndex f : tips) row_major(o, d.oMf[f].toHomogeneousMatrix()); })      \
+  X(fk_feet, { fk_tips(s.q); for (FrameIndex f : tips) keep(d.oMf[f]); },             \
+    { for (FrameIndex f : tips) row_major(o, d.oMf[f].toHomogeneousMatrix()); })      \
   X(jacobian,                                                                          \
     { computeFrameJacobian(model, d, s.q, tips[0], LOCAL_WORLD_ALIGNED, J); keep(J); }, \
     { row_major(o, J); })                                                              \
@@ -118,6 +139,8 @@ static void row_major(std::ostringstream &o, const MatrixXd &m) {
     { row_major(o, d.ddq.transpose()); })                                              \
   X(coriolis_matrix, { computeCoriolisMatrix(model, d, s.q, s.v); keep(d.C); },        \
     { row_major(o, d.C); })                                                            \
+  X(centroidal_momentum_matrix, { computeCentroidalMap(model, d, s.q); keep(d.Ag); }, \
+    { row_major(o, d.Ag); })                                                           \
   X(gravity_derivatives, { computeGeneralizedGravityDerivatives(model, d, s.q, dg); keep(dg); }, \
     { row_major(o, dg); })                                                             \
   X(inverse_dynamics_derivatives,                                                      \
@@ -162,12 +185,20 @@ static bool dispatch(const std::string &fn, size_t i, long iters, std::ostringst
 }
 
 int main(int argc, char **argv) {
+  bool free_flyer = argc > 1 && std::string(argv[1]) == "--free-flyer";
+  if (free_flyer) {
+    --argc;
+    ++argv;
+  }
   if (argc != 4) {
-    std::cerr << "usage: harness URDF INPUTS TIP[,TIP...]\n";
+    std::cerr << "usage: harness [--free-flyer] URDF INPUTS TIP[,TIP...]\n";
     return 2;
   }
   Model model;
-  pinocchio::urdf::buildModel(argv[1], model);
+  if (free_flyer)
+    pinocchio::urdf::buildModel(argv[1], JointModelFreeFlyer(), model);
+  else
+    pinocchio::urdf::buildModel(argv[1], model);
   pmodel = &model;
   data = new Data(model);
   J = MatrixXd::Zero(6, model.nv);
@@ -180,23 +211,36 @@ int main(int argc, char **argv) {
     }
     tips.push_back(model.getFrameId(t));
   }
+  std::vector<bool> supports_tip(model.njoints, false);
+  for (FrameIndex f : tips)
+    for (JointIndex j : model.supports[model.frames[f].parentJoint]) supports_tip[j] = true;
+  for (JointIndex j = 1; j < (JointIndex)model.njoints; ++j)
+    if (supports_tip[j]) tip_joints.push_back(j);
+  if (free_flyer && (model.njoints < 2 || model.nqs[1] != 7 || model.nvs[1] != 6)) {
+    std::cerr << "harness: " << argv[1] << ": no free-flyer root joint\n";
+    return 1;
+  }
+  // symdyn's coordinates: the free-flyer's 7, then one per degree of freedom.
+  const int ff = free_flyer ? 1 : 0;
+  const int nq = model.nv + ff, nv = model.nv;
   std::ifstream in(argv[2]);
-  int n = 0, count = 0;
-  in >> n >> count;
-  if (!in || n != model.nv) {
-    std::cerr << "harness: " << argv[2] << ": " << n << " joints, Pinocchio has " << model.nv << "\n";
+  int inq = 0, inv = 0, count = 0;
+  in >> inq >> inv >> count;
+  if (!in || inq != nq || inv != nv) {
+    std::cerr << "harness: " << argv[2] << ": nq " << inq << ", nv " << inv << "; Pinocchio's model needs nq "
+              << nq << ", nv " << nv << " (symdyn's coordinates)\n";
     return 1;
   }
   for (int k = 0; k < count; ++k) {
     Set s;
-    VectorXd angles(n);
-    s.v.resize(n);
-    s.a.resize(n);
-    s.tau.resize(n);
-    for (int i = 0; i < n; ++i) in >> angles[i];
-    for (int i = 0; i < n; ++i) in >> s.v[i];
-    for (int i = 0; i < n; ++i) in >> s.a[i];
-    for (int i = 0; i < n; ++i) in >> s.tau[i];
+    VectorXd coords(nq);
+    s.v.resize(nv);
+    s.a.resize(nv);
+    s.tau.resize(nv);
+    for (int i = 0; i < nq; ++i) in >> coords[i];
+    for (int i = 0; i < nv; ++i) in >> s.v[i];
+    for (int i = 0; i < nv; ++i) in >> s.a[i];
+    for (int i = 0; i < nv; ++i) in >> s.tau[i];
     if (!in) {
       std::cerr << "harness: " << argv[2] << ": short input set " << k << "\n";
       return 1;
@@ -204,11 +248,20 @@ int main(int argc, char **argv) {
     s.q.resize(model.nq);
     for (JointIndex j = 1; j < (JointIndex)model.njoints; ++j) {
       const int iq = model.idx_qs[j], iv = model.idx_vs[j];
-      if (model.nqs[j] == 1)
-        s.q[iq] = angles[iv];
+      const int c = iv + (iv > 0 ? ff : 0);  // symdyn's first coordinate of joint j
+      if (model.nqs[j] == 7 && model.nvs[j] == 6 && j == 1 && free_flyer) {
+        s.q.segment<7>(iq) = coords.segment<7>(0);
+        const double norm = coords.segment<4>(3).norm();
+        if (std::abs(norm - 1.0) > 1e-12) {
+          std::cerr << "harness: " << argv[2] << ": input set " << k << ": base quaternion of norm "
+                    << norm << ", not unit\n";
+          return 1;
+        }
+      } else if (model.nqs[j] == 1)
+        s.q[iq] = coords[c];
       else if (model.nqs[j] == 2 && model.nvs[j] == 1) {  // continuous: cos, sin
-        s.q[iq] = std::cos(angles[iv]);
-        s.q[iq + 1] = std::sin(angles[iv]);
+        s.q[iq] = std::cos(coords[c]);
+        s.q[iq + 1] = std::sin(coords[c]);
       } else {
         std::cerr << "harness: joint " << model.names[j] << " has nq " << model.nqs[j] << "\n";
         return 1;
