@@ -61,8 +61,11 @@ fn main() {
     }
     let chain = random_urdf::random_robot(random_urdf::Shape::Chain, 32, 7);
     let chain_path = out.join("chain32.urdf");
-    std::fs::write(&chain_path, &chain.urdf).unwrap_or_else(|e| fail(e));
-    std::fs::write(out.join("chain32.tip"), &chain.tip).unwrap_or_else(|e| fail(e));
+    // Written only when changed: the Builder below prints rerun-if-changed
+    // for it, and a file rewritten on every run made every `cargo bench`
+    // re-run this script and recompile the benches.
+    write_if_changed(&chain_path, &chain.urdf);
+    write_if_changed(&out.join("chain32.tip"), &chain.tip);
     // The Christoffel symbols (32³ outputs) are not compared: Pinocchio has none.
     if let Err(e) = Builder::new(&chain_path)
         .module_name("chain32")
@@ -96,6 +99,12 @@ fn main() {
     }
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=support/random_urdf.rs");
+}
+
+fn write_if_changed(path: &std::path::Path, text: &str) {
+    if std::fs::read_to_string(path).ok().as_deref() != Some(text) {
+        std::fs::write(path, text).unwrap_or_else(|e| fail(e));
+    }
 }
 
 /// Replaces the identifier `from` by `to` (whole words only).

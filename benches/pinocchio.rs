@@ -174,15 +174,18 @@ impl Drop for Harness {
 }
 
 /// Writes the input sets as the harness reads them (`{:e}` round-trips):
-/// a line `NQ NV SETS`, then per set q, q̇ (or v), q̈, τ.
+/// a line `NQ NV SETS`, a line of the generated module's joint names (by
+/// which the harness matches Pinocchio's joints), then per set q, q̇ (or v),
+/// q̈, τ.
 fn write_inputs<const NQ: usize, const NV: usize>(
     path: &Path,
+    names: &[&str],
     q: &[[f64; NQ]],
     qd: &[[f64; NV]],
     qdd: &[[f64; NV]],
     tau: &[[f64; NV]],
 ) {
-    let mut s = format!("{NQ} {NV} {NI}\n");
+    let mut s = format!("{NQ} {NV} {NI}\n{}\n", names.join(" "));
     for i in 0..NI {
         for v in [&q[i][..], &qd[i], &qdd[i], &tau[i]] {
             for x in v {
@@ -233,6 +236,27 @@ impl<const NQ: usize, const NV: usize> FloatingInputs<NQ, NV> {
                 .push(std::array::from_fn(|_| r.random_range(-5.0..5.0)));
         }
         inp
+    }
+}
+
+/// Pinocchio's joints (`names`, its order) are the generated module's (the
+/// free-flyer `root_joint` first on a floating base). The harness matches
+/// them by name; this says so when the orders differ.
+fn same_joints(robot: &str, names: &str, ours: &[&str], free_flyer: bool) {
+    let mut theirs: Vec<&str> = names.split_whitespace().collect();
+    if free_flyer {
+        assert_eq!(theirs.first(), Some(&"root_joint"), "{robot}: Pinocchio's free-flyer");
+        theirs.remove(0);
+    }
+    let (mut a, mut b) = (theirs.clone(), ours.to_vec());
+    a.sort_unstable();
+    b.sort_unstable();
+    assert_eq!(a, b, "{robot}: Pinocchio's joints and the generated module's");
+    if theirs != ours {
+        eprintln!(
+            "{robot}: Pinocchio orders the joints {theirs:?}, the generated module {ours:?}: \
+             matched by name"
+        );
     }
 }
 
@@ -457,11 +481,9 @@ macro_rules! robot {
         let inp = Inputs::<N>::new(&model, 0x5eed);
         let path =
             Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
-        write_inputs(&path, &inp.q, &inp.qd, &inp.qdd, &inp.tau);
+        write_inputs(&path, &$g::JOINT_NAMES, &inp.q, &inp.qd, &inp.qdd, &inp.tau);
         let mut pin = Harness::spawn($exe, false, &urdf, &path, &$g::TIP_LINKS);
-        let names = pin.ask("names");
-        let names: Vec<&str> = names.split_whitespace().collect();
-        assert_eq!(names, $g::JOINT_NAMES, "{}: joint order", $robot);
+        same_joints($robot, &pin.ask("names"), &$g::JOINT_NAMES, false);
         #[allow(unused_mut)] // extended only for some robots
         let mut cases = core_cases!($g, &inp);
         all_tips!($all, cases, &inp);
@@ -483,12 +505,9 @@ macro_rules! floating_robot {
         let inp = FloatingInputs::<NQ, NV>::new(&model, 0x5eed);
         let path =
             Path::new(env!("CARGO_TARGET_TMPDIR")).join(concat!("pinocchio_", $robot, ".txt"));
-        write_inputs(&path, &inp.q, &inp.qd, &inp.qdd, &inp.tau);
+        write_inputs(&path, &$g::JOINT_NAMES, &inp.q, &inp.qd, &inp.qdd, &inp.tau);
         let mut pin = Harness::spawn($exe, true, &urdf, &path, &$g::TIP_LINKS);
-        let names = pin.ask("names");
-        let names: Vec<&str> = names.split_whitespace().collect();
-        assert_eq!(names[0], "root_joint", "{}: Pinocchio's free-flyer", $robot);
-        assert_eq!(names[1..], $g::JOINT_NAMES, "{}: joint order", $robot);
+        same_joints($robot, &pin.ask("names"), &$g::JOINT_NAMES, true);
         let mut cases = core_cases!($g, &inp);
         let inp = &inp;
         cases.insert(
