@@ -245,13 +245,20 @@ impl<const NQ: usize, const NV: usize> FloatingInputs<NQ, NV> {
 fn same_joints(robot: &str, names: &str, ours: &[&str], free_flyer: bool) {
     let mut theirs: Vec<&str> = names.split_whitespace().collect();
     if free_flyer {
-        assert_eq!(theirs.first(), Some(&"root_joint"), "{robot}: Pinocchio's free-flyer");
+        assert_eq!(
+            theirs.first(),
+            Some(&"root_joint"),
+            "{robot}: Pinocchio's free-flyer"
+        );
         theirs.remove(0);
     }
     let (mut a, mut b) = (theirs.clone(), ours.to_vec());
     a.sort_unstable();
     b.sort_unstable();
-    assert_eq!(a, b, "{robot}: Pinocchio's joints and the generated module's");
+    assert_eq!(
+        a, b,
+        "{robot}: Pinocchio's joints and the generated module's"
+    );
     if theirs != ours {
         eprintln!(
             "{robot}: Pinocchio orders the joints {theirs:?}, the generated module {ours:?}: \
