@@ -25,9 +25,11 @@
 //! Then:
 //!
 //! 1. **Agreement** on all input sets, to `1e-9 · max(1, |Pinocchio|∞)`, per
-//!    function (`eval`), and joint order by name (after Pinocchio's
-//!    `root_joint` on a floating base); a disagreement panics (non-zero exit)
-//!    before anything is timed.
+//!    function (`eval`), with the joints matched by name (Pinocchio orders a
+//!    link's children by joint name, the modules by the file: the harness
+//!    moves inputs and outputs between the orders; Pinocchio's free-flyer is
+//!    `root_joint`); a disagreement panics (non-zero exit) before anything is
+//!    timed.
 //! 2. **Timing**, alternating: for each function, [`ROUNDS`] rounds of one
 //!    batch of generated calls and one batch of Pinocchio calls (which goes
 //!    first alternates), each batch the same number of calls cycling through
