@@ -192,7 +192,8 @@ impl Builder {
         self
     }
 
-    /// Largest emitted function body before it is split into parts.
+    /// Largest emitted function body before it is split into parts (of at
+    /// most this many statements and at most 800).
     pub fn max_statements(mut self, n: usize) -> Self {
         self.options.max_statements = n;
         self

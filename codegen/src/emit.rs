@@ -31,12 +31,22 @@ pub struct FnSpec {
     pub outputs: Vec<Id>,
 }
 
+/// Statements per part of a split function. What limits a large unrolled
+/// function called in a loop is the L1 instruction cache: once its code
+/// outgrows the cache it streams from L2 at about half speed. Parts of 800
+/// statements compile to less code than parts of 1500 (LLVM spills less in a
+/// smaller function): the floating-base humanoid's inverse dynamics shrank
+/// from 70 to 65 KB and ran in 0.95 µs instead of 1.65 µs; below 800 the
+/// traffic through the scratch array starts to cost.
+pub const PART_STATEMENTS: usize = 800;
+
 /// Emission options.
 #[derive(Clone, Copy, Debug)]
 pub struct EmitOptions {
     /// Use `libm` instead of `f64` methods (for `#![no_std]`).
     pub no_std: bool,
-    /// Split functions with more statements than this.
+    /// Split functions with more statements than this, into parts of at
+    /// most this many and at most [`PART_STATEMENTS`].
     pub max_statements: usize,
     /// Call the module's own branch-free `sincos` (see [`crate::sincos`]) instead of
     /// `f64::sin_cos`/`libm`: inlinable, 1.2–1.8× faster in a latency-bound loop,
@@ -616,7 +626,7 @@ fn emit(
 
     // Split: chunk k defines stmts[k*L..(k+1)*L]; values read outside their
     // chunk, and outputs, live in slots of the scratch array `w`.
-    let limit = opts.max_statements.max(1);
+    let limit = opts.max_statements.clamp(1, PART_STATEMENTS);
     let chunk_of: HashMap<Id, usize> = stmts
         .iter()
         .enumerate()
@@ -711,7 +721,13 @@ fn emit(
     let sc_items: Vec<TokenStream> = (0..n_slots_trig)
         .map(|k| {
             if trig_used[k] != [false, false] {
-                sin_cos(ctx.slots.angle_tokens(k, batched))
+                let x = ctx.slots.angle_tokens(k, batched);
+                if opts.fast_trig && !batched {
+                    // See `sincos_outlined`: a split function is large.
+                    quote!(sincos_outlined(#x))
+                } else {
+                    sin_cos(x)
+                }
             } else {
                 if batched {
                     quote!((#zero, #one))

@@ -36,7 +36,8 @@ pub struct Options {
     /// the default, the module carries its own `sincos` and needs only `core`
     /// unless a function takes a square root).
     pub no_std: bool,
-    /// Split emitted functions above this many statements.
+    /// Split emitted functions above this many statements, into parts of at
+    /// most this many and at most [`PART_STATEMENTS`](crate::emit::PART_STATEMENTS) (800).
     pub max_statements: usize,
     /// Refuse robots with more moving joints than this.
     pub max_dof: usize,

@@ -59,7 +59,7 @@ pub struct GenerateArgs {
     /// takes fewer operations for this robot.
     #[arg(long, value_enum, default_value_t = CoriolisArg::Auto)]
     coriolis: CoriolisArg,
-    /// Split emitted functions above this many statements (at least 1).
+    /// Split emitted functions above this many statements (at least 1), into parts of at most this many and at most 800.
     #[arg(long, default_value_t = Options::default().max_statements,
           value_parser = super::args::parse_at_least_one)]
     max_statements: usize,
