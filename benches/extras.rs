@@ -115,6 +115,15 @@ macro_rules! robot_benches {
                 $m::forward_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&tau))
             })
         });
+        // The bulk of ∂FD's work as two calls: when the two functions' code
+        // together outgrows the L1 instruction cache this costs more than the
+        // sum of the two rows above (BENCHMARKS.md, "Code size").
+        g.bench_function("forward_dynamics_then_inverse_dynamics_derivatives", |b| {
+            b.iter(|| {
+                let qdd = $m::forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau));
+                $m::inverse_dynamics_derivatives(black_box(&q), black_box(&qd), &qdd)
+            })
+        });
         g.finish();
     }};
 }
