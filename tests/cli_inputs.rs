@@ -468,3 +468,22 @@ fn simulate_says_when_a_run_has_not_settled_or_is_unstable() {
     );
     assert!(!err.contains("computed torque, exact model"), "{err}");
 }
+
+/// `info --floating-base` counts what `generate --floating-base` emits: the
+/// free-flyer's coordinates and the centroidal momentum matrix, which a
+/// fixed base does not get.
+#[test]
+fn info_counts_the_floating_base_functions() {
+    let (o, _) = run(&["info", "--robot", "quadruped", "--floating-base"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("nq 19, nv 18"), "{out}");
+    let row = |out: &str, f: &str| out.lines().any(|l| l.split_whitespace().next() == Some(f));
+    assert!(row(&out, "centroidal_momentum_matrix"), "{out}");
+    assert!(row(&out, "inverse_dynamics"), "{out}");
+    let (o, _) = run(&["info", "--robot", "quadruped"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let fixed = stdout(&o);
+    assert!(!row(&fixed, "centroidal_momentum_matrix"), "{fixed}");
+    assert!(!fixed.contains("nq 19"), "{fixed}");
+}

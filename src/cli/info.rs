@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use symdyn::codegen::{Function, Options, generate};
 
-use super::{CliError, CoriolisArg, load_model_strict};
+use super::{CliError, CoriolisArg, load_model_base};
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
@@ -30,6 +30,10 @@ pub struct InfoArgs {
     /// takes fewer operations for this robot.
     #[arg(long, value_enum, default_value_t = CoriolisArg::Auto)]
     coriolis: CoriolisArg,
+    /// Count the functions of a floating base (a free-flyer at the root
+    /// link), as `generate --floating-base` emits them.
+    #[arg(long)]
+    floating_base: bool,
 }
 
 fn limit(x: f64) -> String {
@@ -43,13 +47,29 @@ fn limit(x: f64) -> String {
 }
 
 pub fn run(a: InfoArgs) -> Result<(), CliError> {
-    let model = load_model_strict(a.robot.as_deref(), a.urdf.as_deref(), a.strict)?;
+    let base = if a.floating_base {
+        symdyn::model::Base::Floating
+    } else {
+        symdyn::model::Base::Fixed
+    };
+    let model = load_model_base(a.robot.as_deref(), a.urdf.as_deref(), a.strict, base)?;
     // Write errors (a closed pipe: `symdyn info | head`) are returned, not panics.
     let stdout = std::io::stdout();
     let mut o = stdout.lock();
     writeln!(o, "robot      {} ({})", model.name, model.source)?;
     writeln!(o, "root link  {}", model.root_link)?;
-    writeln!(o, "DoF        {}", model.dof())?;
+    if model.is_floating() {
+        writeln!(
+            o,
+            "DoF        {} (free-flyer + {} joint coordinates; nq {}, nv {})",
+            model.nv(),
+            model.nv() - 6,
+            model.nq(),
+            model.nv()
+        )?;
+    } else {
+        writeln!(o, "DoF        {}", model.dof())?;
+    }
     writeln!(o, "leaves     {}", model.tip_candidates().join(", "))?;
     let total: f64 = model.joints.iter().map(|j| j.inertia.mass).sum();
     writeln!(o, "moving mass {total:.4} kg")?;
@@ -101,6 +121,7 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
         skip: a.skip,
         coriolis: a.coriolis.into(),
         strict: a.strict,
+        floating_base: a.floating_base,
         ..Options::default()
     };
     let started = std::time::Instant::now();
