@@ -18,9 +18,10 @@
 //! is reproducible, and
 //! `SYMDYN_FUZZ_SEED=N` explores other mutants.
 
+mod common;
+
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
-use std::process::Command;
 use std::sync::Mutex;
 
 use proptest::prelude::*;
@@ -441,32 +442,6 @@ fn check_error(e: &Shown, file: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn rustc_compiles(src: &str) -> Result<(), String> {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("mutant.rs");
-    std::fs::write(&file, src).unwrap();
-    let out = Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
-        .args([
-            "--edition",
-            "2021",
-            "--crate-type",
-            "lib",
-            "-D",
-            "warnings",
-            "--emit",
-            "metadata",
-        ])
-        .arg(&file)
-        .current_dir(dir.path())
-        .output()
-        .map_err(|e| e.to_string())?;
-    if out.status.success() {
-        Ok(())
-    } else {
-        Err(String::from_utf8_lossy(&out.stderr).into_owned())
-    }
-}
-
 #[test]
 fn mutated_urdfs_never_panic() {
     let robots = robots();
@@ -542,7 +517,7 @@ fn mutated_urdfs_never_panic() {
         accepted.len()
     );
     for (what, src) in accepted.iter().take(COMPILED) {
-        if let Err(e) = rustc_compiles(src) {
+        if let Err(e) = common::rustc_check("mutant.rs", src) {
             panic!("accepted mutant does not compile ({what}):\n{e}");
         }
     }

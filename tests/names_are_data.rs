@@ -5,6 +5,8 @@
 //! the generator means to emit; the names appear only as string-literal
 //! values (checked to round-trip exactly) and escaped in comments.
 
+mod common;
+
 use std::collections::BTreeSet;
 use std::process::Command;
 
@@ -300,27 +302,9 @@ fn hostile_names_give_exactly_the_intended_items() {
 #[test]
 fn hostile_module_compiles_without_warnings() {
     let (_, src) = hostile_module();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("hostile.rs");
-    std::fs::write(&file, &src).unwrap();
-    let out = Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
-        .args([
-            "--edition",
-            "2021",
-            "--crate-type",
-            "lib",
-            "-D",
-            "warnings",
-            "--emit",
-            "metadata",
-            file.to_str().unwrap(),
-        ])
-        .current_dir(dir.path())
-        .output()
-        .expect("rustc runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "rustc failed:\n{stderr}");
-    assert!(!stderr.contains("warning"), "rustc warned:\n{stderr}");
+    if let Err(e) = common::rustc_check("hostile.rs", &src) {
+        panic!("rustc failed or warned:\n{e}");
+    }
 }
 
 /// The same through the CLI, with hostile `--name` and `--tip` values.

@@ -3,8 +3,9 @@
 //! bundled robots and random trees against the constant-folded functions and
 //! against the generic runtime built from a model carrying other parameters.
 
+mod common;
+
 use std::path::Path;
-use std::process::Command;
 
 use nalgebra::DMatrix;
 use rand::Rng;
@@ -227,26 +228,7 @@ fn base_parameters_have_the_known_counts_full_rank_and_the_same_torques() {
 fn a_module_with_parameters_compiles() {
     let model = bundled("ur5e");
     let module = generate(&model, &options(&model)).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let src = dir.path().join("ur5e_params.rs");
-    std::fs::write(&src, &module.source).unwrap();
-    let out = Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
-        .args([
-            "--edition",
-            "2021",
-            "--crate-type",
-            "lib",
-            "-D",
-            "warnings",
-            "--out-dir",
-        ])
-        .arg(dir.path())
-        .arg(&src)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    if let Err(e) = common::rustc_check("ur5e_params.rs", &module.source) {
+        panic!("rustc failed or warned:\n{e}");
+    }
 }

@@ -66,3 +66,33 @@ pub fn symdyn(args: &[&str]) -> std::process::Output {
 pub fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
+
+/// Type-checks `src` as a crate of its own, the way a user's build would see
+/// a generated module: `rustc --edition 2021 --crate-type lib -D warnings
+/// --emit metadata`, the file written as `name` in a temporary directory.
+/// `Err` with rustc's output when it fails or warns.
+pub fn rustc_check(name: &str, src: &str) -> Result<(), String> {
+    let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
+    let file = dir.path().join(name);
+    std::fs::write(&file, src).map_err(|e| e.to_string())?;
+    let out = std::process::Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
+        .args([
+            "--edition",
+            "2021",
+            "--crate-type",
+            "lib",
+            "-D",
+            "warnings",
+            "--emit",
+            "metadata",
+        ])
+        .arg(&file)
+        .current_dir(dir.path())
+        .output()
+        .map_err(|e| format!("rustc did not run: {e}"))?;
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    if !out.status.success() || stderr.contains("warning") {
+        return Err(stderr);
+    }
+    Ok(())
+}
