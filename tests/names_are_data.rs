@@ -212,9 +212,12 @@ fn hostile_names_give_exactly_the_intended_items() {
         expected.insert(format!("jacobian_{t}"));
         expected.insert(format!("fk_jacobian_{t}"));
     }
-    // The module's own private trig helpers (fast_trig, the default): inline,
-    // and out of line for the split functions.
-    let private: BTreeSet<String> = ["sincos".to_string(), "sincos_outlined".to_string()].into();
+    // The module's own private trig helpers (fast_trig, the default): the
+    // inline one, its kernel (shared with the batch's lanes), and the copy
+    // the split functions call out of line.
+    let private: BTreeSet<String> = ["sincos", "sincos_kernel", "sincos_outlined"]
+        .map(String::from)
+        .into();
 
     let mut items = BTreeSet::new();
     for item in &file.items {

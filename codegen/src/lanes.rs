@@ -14,6 +14,9 @@
 /// Lanes of the template as compiled in this crate.
 const LANES: usize = 4;
 
+// In a generated module, the scalar module's (`use super::*`).
+use crate::sincos::sincos_kernel;
+
 impl V {
     fn sqrt(self) -> V {
         self.map(f64::sqrt)
@@ -194,43 +197,15 @@ impl core::ops::Neg for V {
     }
 }
 
-/// `(sin x, cos x)` of every lane: the module's scalar `sincos`, operation
-/// for operation (so bit-identical to it), with the quadrant chosen by bit
-/// masks instead of an indexed load, so that the lanes stay in registers.
+/// `(sin x, cos x)` of every lane: the module's scalar `sincos_kernel` (so
+/// bit-identical to its `sincos`), with the quadrant chosen by bit masks
+/// instead of an indexed load, so that the lanes stay in registers.
 #[inline(always)]
 fn sincos(x: V) -> (V, V) {
-    const TWO_OVER_PI: f64 = 6.36619772367581382433e-01;
-    const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_1T: f64 = 6.07710050650619224932e-11;
-    const ROUND: f64 = 6755399441055744.0;
     let mut sin = x.0;
     let mut cos = x.0;
     for i in 0..LANES {
-        let x = x.0[i];
-        // ROUND + k is exact for |k| < 2⁵¹, so its low mantissa bits are k mod 4.
-        let kr = x * TWO_OVER_PI + ROUND;
-        let k = kr - ROUND;
-        let y = (x - k * PIO2_1) - k * PIO2_1T;
-        let z = y * y;
-        let s = y + y
-            * z
-            * (-1.66666666666666324348e-01
-                + z * (8.33333333332248946124e-03
-                    + z * (-1.98412698298579493134e-04
-                        + z * (2.75573137070700676789e-06
-                            + z * (-2.50507602534068634195e-08
-                                + z * 1.58969099521155010221e-10)))));
-        let hz = 0.5 * z;
-        let w = 1.0 - hz;
-        let c = w
-            + (((1.0 - w) - hz)
-                + z * z
-                    * (4.16666666666666019037e-02
-                        + z * (-1.38888888888741095749e-03
-                            + z * (2.48015872894767294178e-05
-                                + z * (-2.75573143513906633035e-07
-                                    + z * (2.08757232129817482790e-09
-                                        + z * -1.13596475577881948265e-11))))));
+        let (kr, s, c) = sincos_kernel(x.0[i]);
         // Quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
         let q = kr.to_bits();
         let swap = (q & 1).wrapping_neg();

@@ -12,11 +12,24 @@
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 #[inline(always)]
 pub fn sincos(x: f64) -> (f64, f64) {
+    let (kr, s, c) = sincos_kernel(x);
+    let q = ((kr - 6755399441055744.0) as i64 & 3) as usize;
+    ([s, c, -s, -c][q], [c, -s, -c, s][q])
+}
+
+/// What [`sincos`] and the lane-wise `sincos` of batched modules share (so
+/// that the lanes are bit-identical to it): `k_r = x·2/π + 1.5·2⁵²`, whose
+/// low mantissa bits are the quadrant `k mod 4` (`k = k_r − 1.5·2⁵²`, exact
+/// for |k| < 2⁵¹), and the sine and cosine kernels at the reduced argument.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[inline(always)]
+pub fn sincos_kernel(x: f64) -> (f64, f64, f64) {
     const TWO_OVER_PI: f64 = 6.36619772367581382433e-01;
     const PIO2_1: f64 = 1.57079632673412561417e+00;
     const PIO2_1T: f64 = 6.07710050650619224932e-11;
     const ROUND: f64 = 6755399441055744.0;
-    let k = (x * TWO_OVER_PI + ROUND) - ROUND;
+    let kr = x * TWO_OVER_PI + ROUND;
+    let k = kr - ROUND;
     let y = (x - k * PIO2_1) - k * PIO2_1T;
     let z = y * y;
     let s = y + y
@@ -37,8 +50,7 @@ pub fn sincos(x: f64) -> (f64, f64) {
                             + z * (-2.75573143513906633035e-07
                                 + z * (2.08757232129817482790e-09
                                     + z * -1.13596475577881948265e-11))))));
-    let q = (k as i64 & 3) as usize;
-    ([s, c, -s, -c][q], [c, -s, -c, s][q])
+    (kr, s, c)
 }
 
 /// [`sincos`] kept out of line, for the functions large enough to be split:
