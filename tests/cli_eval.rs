@@ -45,6 +45,26 @@ fn states_csv(joints: &[&str], n: usize) -> (String, Vec<[Vec<f64>; 3]>) {
     (text, rows)
 }
 
+/// `symdyn eval --robot ROBOT --function FUNCTION --in INPUT --out OUT`.
+fn eval(
+    robot: &str,
+    function: &str,
+    input: &std::path::Path,
+    out: &std::path::Path,
+) -> (bool, String) {
+    symdyn(&[
+        "eval",
+        "--robot",
+        robot,
+        "--function",
+        function,
+        "--in",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
@@ -62,17 +82,7 @@ fn inverse_dynamics_and_fk_of_a_batch_file_equal_the_scalar_functions() {
     let (text, rows) = states_csv(&ur5e::JOINT_NAMES, 23);
     std::fs::write(&input, text).unwrap();
     let out = dir.path().join("tau.csv");
-    let (ok, err) = symdyn(&[
-        "eval",
-        "--robot",
-        "ur5e",
-        "--function",
-        "inverse_dynamics",
-        "--in",
-        input.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (ok, err) = eval("ur5e", "inverse_dynamics", &input, &out);
     assert!(ok, "{err}");
     assert!(err.contains("23 states"), "{err}");
     let (header, got) = read_csv(&out);
@@ -91,17 +101,7 @@ fn inverse_dynamics_and_fk_of_a_batch_file_equal_the_scalar_functions() {
     let (text, rows) = states_csv(&panda::JOINT_NAMES, 9);
     std::fs::write(&input, text).unwrap();
     let pose = dir.path().join("pose.csv");
-    let (ok, err) = symdyn(&[
-        "eval",
-        "--robot",
-        "panda",
-        "--function",
-        "fk",
-        "--in",
-        input.to_str().unwrap(),
-        "--out",
-        pose.to_str().unwrap(),
-    ]);
+    let (ok, err) = eval("panda", "fk", &input, &pose);
     assert!(ok, "{err}");
     let (header, got) = read_csv(&pose);
     assert_eq!(header, ["x", "y", "z", "qw", "qx", "qy", "qz"]);
@@ -127,17 +127,7 @@ fn bad_rows_and_columns_are_errors_with_line_numbers_and_no_output() {
     let (text, _) = states_csv(&ur5e::JOINT_NAMES, 5);
     let run = |text: &str| {
         std::fs::write(&input, text).unwrap();
-        symdyn(&[
-            "eval",
-            "--robot",
-            "ur5e",
-            "--function",
-            "inverse_dynamics",
-            "--in",
-            input.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
+        eval("ur5e", "inverse_dynamics", &input, &out)
     };
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
     lines[4] = lines[4]
@@ -166,17 +156,7 @@ fn bad_rows_and_columns_are_errors_with_line_numbers_and_no_output() {
         "{err}"
     );
     assert!(!out.exists(), "no output after a failure");
-    let (ok, err) = symdyn(&[
-        "eval",
-        "--robot",
-        "planar2r",
-        "--function",
-        "fk",
-        "--in",
-        input.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (ok, err) = eval("planar2r", "fk", &input, &out);
     assert!(!ok && err.contains("ur5e and panda"), "{err}");
     let (ok, err) = symdyn(&["generate", "--robot", "planar2r", "--lanes", "3"]);
     assert!(!ok && err.contains("2, 4 or 8"), "{err}");
