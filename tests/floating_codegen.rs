@@ -250,11 +250,24 @@ fn floating_base_option_and_model_must_agree() {
     let e = lower(
         &floating,
         &Options {
-            derivatives: true,
+            parameters: true,
             ..opts()
         },
     )
     .err()
     .unwrap();
-    assert!(e.to_string().contains("derivatives"), "{e}");
+    assert_eq!(e.kind, GenerateErrorKind::Unsupported);
+    assert!(
+        e.to_string().contains("parameters") && e.to_string().contains("derivatives do work"),
+        "{e}"
+    );
+    // The derivatives are accepted.
+    lower(
+        &floating,
+        &Options {
+            derivatives: true,
+            ..opts()
+        },
+    )
+    .unwrap();
 }

@@ -497,6 +497,48 @@ impl Graph {
         memo[&root]
     }
 
+    /// `of` with each input in `with` replaced by its expression, rebuilt
+    /// through the simplifier (so the result shares nodes with the rest of
+    /// the graph). Used to hold an input fixed while differentiating and
+    /// only then give it its value (`q̈ = FD(q, …)` in `∂τ/∂q` at `q̈` fixed).
+    ///
+    /// # Panics
+    /// If a substituted input is the argument of a `sin`/`cos` node (those
+    /// take inputs only; no caller substitutes an angle).
+    pub fn substitute(&mut self, of: &[Id], with: &HashMap<Input, Id>) -> Vec<Id> {
+        let live = self.live(of);
+        let end = of.iter().map(|o| o.index() + 1).max().unwrap_or(0);
+        let mut new: Vec<Id> = (0..end).map(Id::from_index).collect();
+        for i in 0..end {
+            if !live[i] {
+                continue;
+            }
+            let unchanged = |x: Id| new[x.index()] == x;
+            let same = match self.nodes[i] {
+                Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => unchanged(a) && unchanged(b),
+                Node::Neg(a) | Node::Sqrt(a) => unchanged(a),
+                _ => false,
+            };
+            if same {
+                continue;
+            }
+            new[i] = match self.nodes[i] {
+                Node::Const(_) => new[i],
+                Node::Input(x) => with.get(&x).copied().unwrap_or(new[i]),
+                Node::Sin(a) | Node::Cos(a) => {
+                    assert!(!with.contains_key(&a.input), "substituted an angle");
+                    new[i]
+                }
+                Node::Add(a, b) => self.add(new[a.index()], new[b.index()]),
+                Node::Mul(a, b) => self.mul(new[a.index()], new[b.index()]),
+                Node::Div(a, b) => self.div(new[a.index()], new[b.index()]),
+                Node::Neg(a) => self.neg(new[a.index()]),
+                Node::Sqrt(a) => self.sqrt(new[a.index()]),
+            };
+        }
+        of.iter().map(|o| new[o.index()]).collect()
+    }
+
     /// Evaluates `outputs` with `inputs(input)` giving each input's value.
     pub fn eval(&self, outputs: &[Id], inputs: impl Fn(Input) -> f64) -> Vec<f64> {
         let live = self.live(outputs);

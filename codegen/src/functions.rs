@@ -19,6 +19,7 @@ use crate::expr::Input;
 use crate::kinematics::SymModel;
 use crate::params::InertialParams;
 use crate::signature::{Arg, Dim};
+use crate::sym::SymOps;
 use crate::{
     CoriolisChoice, CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea,
     rnea_derivatives,
@@ -283,12 +284,12 @@ functions! {
         scope: Scope::Robot,
         needs: Needs::DynamicsDerivatives,
         args: Q,
-        shape: &[&[Dim::Nv, Dim::Nq]],
+        shape: &[&[Dim::Nv, Dim::Nv]],
         doc: &[" `∂g/∂q`, row-major `[i][j] = ∂g_i/∂q_j`."],
         build: |l, _| {
             let zeros = vec![l.sm.g.zero(); l.sm.model.nv()];
             let mut dq = inverse_dynamics_derivatives(l, &zeros, &zeros);
-            dq.truncate(l.sm.model.nv() * l.sm.model.nq());
+            dq.truncate(l.sm.model.nv() * tangent_width(l));
             Ok(dq)
         },
     },
@@ -298,7 +299,7 @@ functions! {
         scope: Scope::Robot,
         needs: Needs::DynamicsDerivatives,
         args: &[Arg::Q, Arg::Qd, Arg::Qdd],
-        shape: &[&[Dim::Nv, Dim::Nq], &[Dim::Nv, Dim::Nv]],
+        shape: &[&[Dim::Nv, Dim::Nv], &[Dim::Nv, Dim::Nv]],
         doc: &[
             " `(∂τ/∂q, ∂τ/∂q̇)` of [`inverse_dynamics`], row-major `[i][j] = ∂τ_i/∂x_j`",
             " (`∂τ/∂q̈` is [`mass_matrix`]).",
@@ -314,7 +315,7 @@ functions! {
         scope: Scope::Robot,
         needs: Needs::DynamicsDerivatives,
         args: &[Arg::Q, Arg::Qd, Arg::Tau],
-        shape: &[&[Dim::Nv, Dim::Nq], &[Dim::Nv, Dim::Nv], &[Dim::Nv, Dim::Nv]],
+        shape: &[&[Dim::Nv, Dim::Nv], &[Dim::Nv, Dim::Nv], &[Dim::Nv, Dim::Nv]],
         doc: &[
             " `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`forward_dynamics`], row-major; `∂q̈/∂τ = M⁻¹`.",
         ],
@@ -533,6 +534,15 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
 /// recursions or forward-mode differentiation of the unrolled RNE, whichever
 /// has fewer operations for this robot (noted in the function's docs).
 fn inverse_dynamics_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    if l.sm.model.is_floating() {
+        let out = forward_mode_id_derivatives(l, qd, qdd);
+        let ops = l.sm.g.op_count(&out).total();
+        l.notes.push(format!(
+            " Formulation: forward-mode differentiation of the unrolled RNE, {ops} operations."
+        ));
+        l.notes.push(TANGENT_NOTE.to_string());
+        return out;
+    }
     let gravity = l.gravity;
     let tau = rnea::rnea(&mut l.sm, qd, qdd, &gravity);
     let forward = jacobian_of(l, &tau, &[Arg::Q, Arg::Qd]);
@@ -560,10 +570,21 @@ fn build_forward_dynamics_derivatives(
     tip: usize,
 ) -> Result<Vec<Id>, GenerateError> {
     let fd = build_forward_dynamics(l, tip)?;
-    let forward = jacobian_of(l, &fd, &[Arg::Q, Arg::Qd, Arg::Tau]);
-    let (nv, nq) = (l.sm.model.nv(), l.sm.model.nq());
+    let floating = l.sm.model.is_floating();
+    let forward = if floating {
+        let mut out = tangent_jacobian(l, &fd);
+        out.extend(jacobian_of(l, &fd, &[Arg::Qd, Arg::Tau]));
+        out
+    } else {
+        jacobian_of(l, &fd, &[Arg::Q, Arg::Qd, Arg::Tau])
+    };
+    let (nv, nq) = (l.sm.model.nv(), tangent_width(l));
     let qd = l.sm.qd.clone();
-    let did = analytic_id_derivatives(l, &qd, &fd);
+    let did = if floating {
+        forward_mode_id_derivatives(l, &qd, &fd)
+    } else {
+        analytic_id_derivatives(l, &qd, &fd)
+    };
     let m = l.mass_matrix();
     // Columns of −∂τ/∂q, −∂τ/∂q̇ and of the identity, each solved with M.
     let mut columns: Vec<Vec<Id>> = Vec::with_capacity(nq + 2 * nv);
@@ -594,14 +615,137 @@ fn build_forward_dynamics_derivatives(
         }
         start += width;
     }
+    if floating {
+        let out = l.cheaper(
+            ("`−M⁻¹ ∂τ/∂x` with the forward-mode derivatives of the RNE at `q̈` held fixed and the `Lᵀ D L` factorisation of `M`", by_solve),
+            ("forward-mode differentiation of the unrolled `Lᵀ D L` solve", forward),
+        );
+        l.notes.push(TANGENT_NOTE.to_string());
+        return Ok(out);
+    }
     Ok(l.cheaper(
         ("`−M⁻¹ ∂τ/∂x` with the RSS 2018 derivatives of the RNE and the `Lᵀ D L` factorisation of `M`", by_solve),
         ("forward-mode differentiation of the unrolled `Lᵀ D L` solve", forward),
     ))
 }
 
+/// The doc note of the floating-base derivatives with respect to `q`.
+const TANGENT_NOTE: &str = " Floating base: `∂/∂q` is taken in the tangent space, NV columns, column `j` = `d/dε f(integrate(q, ε e_j))` at `ε = 0` (`symdyn_runtime::free_flyer::integrate`: the base moved by the exponential map of a twist in the base frame).";
+
+/// The number of columns of a derivative with respect to `q`: `nq` on a
+/// fixed base (where `nq = nv`), the tangent dimension `nv` on a floating one.
+fn tangent_width(l: &Lowering) -> usize {
+    if l.sm.model.is_floating() {
+        l.sm.model.nv()
+    } else {
+        l.sm.model.nq()
+    }
+}
+
+/// How the configuration inputs move along the velocity-sized direction
+/// `dir` on a floating base, `d/dε integrate(q, ε dir)` at `ε = 0`: the
+/// base position by `R dir_lin` (the base-frame translation in world axes),
+/// the quaternion by `½ quat ⊗ (dir_ω, 0)`, each joint coordinate by its
+/// rate (mimic joints have no coordinates of their own).
+fn tangent_map(l: &mut Lowering, dir: &[Id]) -> std::collections::HashMap<Input, Id> {
+    let model = l.sm.model;
+    let q = l.sm.q.clone();
+    let g = &mut l.sm.g;
+    let mut map = std::collections::HashMap::new();
+    let input = |k: usize| Input {
+        arg: Arg::Q.id(),
+        index: k as u16,
+    };
+    for joint in &model.joints {
+        if joint.mimic.is_some() {
+            continue;
+        }
+        let (iq, iv) = (joint.idx_q, joint.idx_v);
+        if joint.kind == symdyn_model::JointKind::FreeFlyer {
+            let pose = crate::joint::free_flyer_pose(g, &q[joint.q_range()]);
+            let lin = [dir[iv], dir[iv + 1], dir[iv + 2]];
+            let w = [dir[iv + 3], dir[iv + 4], dir[iv + 5]];
+            let dp = g.mv(&pose.r, &lin);
+            // ½ (u, s) ⊗ (ω, 0) = ½ (s ω + u × ω, −u·ω).
+            let (u, s) = ([q[iq + 3], q[iq + 4], q[iq + 5]], q[iq + 6]);
+            let sw = g.vscale(s, &w);
+            let uxw = g.cross(&u, &w);
+            let vec = g.vadd(&sw, &uxw);
+            let dot = g.dot(&u, &w);
+            let half = g.constant(0.5);
+            let minus_half = g.constant(-0.5);
+            for k in 0..3 {
+                map.insert(input(iq + k), dp[k]);
+                let h = g.mul(half, vec[k]);
+                map.insert(input(iq + 3 + k), h);
+            }
+            let hw = g.mul(minus_half, dot);
+            map.insert(input(iq + 6), hw);
+        } else {
+            for k in 0..joint.nq() {
+                map.insert(input(iq + k), dir[iv + k]);
+            }
+        }
+    }
+    map
+}
+
+/// The tangent-space Jacobian of row-major expressions `of` on a floating
+/// base, `of.len() × nv` row-major, column `j` along the unit velocity `e_j`.
+fn tangent_jacobian(l: &mut Lowering, of: &[Id]) -> Vec<Id> {
+    let nv = l.sm.model.nv();
+    let cols: Vec<Vec<Id>> = (0..nv)
+        .map(|j| {
+            let dir: Vec<Id> = (0..nv)
+                .map(|k| l.sm.g.constant(if k == j { 1.0 } else { 0.0 }))
+                .collect();
+            let map = tangent_map(l, &dir);
+            l.sm.g.diff_along(of, &map)
+        })
+        .collect();
+    (0..of.len())
+        .flat_map(|i| cols.iter().map(move |c| c[i]))
+        .collect()
+}
+
+/// `(∂τ/∂q, ∂τ/∂q̇)` on a floating base by forward-mode differentiation of
+/// the unrolled RNE, `∂/∂q` in the tangent space, with `qdd` held fixed: the
+/// RNE is differentiated at the `q̈` inputs, which are then replaced by `qdd`
+/// (it may be an expression of `q`, as forward dynamics' `q̈` is).
+fn forward_mode_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let gravity = l.gravity;
+    let inputs = l.sm.qdd.clone();
+    // Constants (zeros for gravity and bias) need no substitution.
+    let direct = qdd == inputs.as_slice() || qdd.iter().all(|&x| l.sm.g.value(x).is_some());
+    let at = if direct { qdd.to_vec() } else { inputs.clone() };
+    let tau = rnea::rnea(&mut l.sm, qd, &at, &gravity);
+    let mut out = tangent_jacobian(l, &tau);
+    out.extend(jacobian_of(l, &tau, &[Arg::Qd]));
+    if direct {
+        return out;
+    }
+    let with: std::collections::HashMap<Input, Id> = (0..inputs.len())
+        .map(|k| {
+            (
+                Input {
+                    arg: Arg::Qdd.id(),
+                    index: k as u16,
+                },
+                qdd[k],
+            )
+        })
+        .collect();
+    l.sm.g.substitute(&out, &with)
+}
+
 /// `d/dt` of row-major expressions of `q` along `q̇` (forward mode).
 fn along_qd(l: &mut Lowering, of: &[Id]) -> Vec<Id> {
+    if l.sm.model.is_floating() {
+        // On a floating base `q̇ ≠ v`: `q` moves along `d/dt integrate(q, t v)`.
+        let v = l.sm.qd.clone();
+        let tangent = tangent_map(l, &v);
+        return l.sm.g.diff_along(of, &tangent);
+    }
     let tangent: std::collections::HashMap<Input, Id> = (0..l.sm.model.nq())
         .map(|k| {
             (

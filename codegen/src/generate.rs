@@ -58,7 +58,10 @@ pub struct Options {
     pub parameters: bool,
     /// Also emit derivatives: `jacobian_dot`, `tip_bias_acceleration` (per
     /// tip), `gravity_derivatives`, `inverse_dynamics_derivatives`,
-    /// `forward_dynamics_derivatives`. Off by default.
+    /// `forward_dynamics_derivatives`. Off by default. On a floating base the
+    /// derivatives with respect to `q` are taken in the tangent space (NV
+    /// columns, column `j` = `d/dε f(integrate(q, ε e_j))`, Pinocchio's
+    /// convention) and `jacobian_dot` is `d/dt J` along `q̇ = q · v`.
     pub derivatives: bool,
     /// Refuse a model that loaded with warnings ([`Model::warnings`]: a
     /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
@@ -91,6 +94,11 @@ pub const FLOATING_BASE_FUNCTIONS: &[Function] = &[
     Function::KineticEnergy,
     Function::PotentialEnergy,
     Function::CentroidalMomentumMatrix,
+    Function::JacobianDot,
+    Function::TipBiasAcceleration,
+    Function::GravityDerivatives,
+    Function::InverseDynamicsDerivatives,
+    Function::ForwardDynamicsDerivatives,
 ];
 
 /// How `coriolis_matrix` is built; every form gives the same,
@@ -331,19 +339,12 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
             problem,
         ));
     }
-    if opts.floating_base && (opts.parameters || opts.derivatives) {
+    if opts.floating_base && opts.parameters {
         return Err(GenerateError::new(
             &model.source,
             "option floating_base",
             GenerateErrorKind::Unsupported,
-            format!(
-                "cannot be combined with {}: the parametric family and the derivatives are generated for a fixed base only",
-                if opts.parameters {
-                    "parameters"
-                } else {
-                    "derivatives"
-                }
-            ),
+            "cannot be combined with parameters: the parametric family is generated for a fixed base only (the derivatives do work with a floating base)",
         ));
     }
     let n = model.dof();

@@ -162,3 +162,143 @@ pub fn rnea_derivatives<const N: usize>(
     }
     out
 }
+
+/// Inverse dynamics and its derivatives at one state of a model with joints
+/// of any size (a floating base), `∂/∂q` in the tangent space.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloatingRneaDerivatives<const NV: usize> {
+    /// `τ = ID(q, v, v̇)`.
+    pub tau: crate::floating::VelocityVector<NV>,
+    /// `∂τ/∂q` in the tangent space: column `j` is `d/dε τ(integrate(q, ε e_j), v, v̇)`
+    /// at `ε = 0` ([`crate::free_flyer::integrate`]), `NV × NV`.
+    pub dtau_dq: crate::floating::VelocityMatrix<NV>,
+    /// `∂τ/∂v`.
+    pub dtau_dv: crate::floating::VelocityMatrix<NV>,
+    /// `∂τ/∂v̇ = M(q)`.
+    pub mass_matrix: crate::floating::VelocityMatrix<NV>,
+}
+
+/// [`rnea_derivatives`] for joints of any size, the floating-base reference
+/// (conventions of [`crate::free_flyer`]; gravity in the world frame): the
+/// same recursions in the world frame with one motion `S_j` per velocity
+/// coordinate. A free-flyer's columns are its unit twists in the base frame,
+/// mapped to the world (`integrate` moves the base by `exp` of a base-frame
+/// twist); its parent is the world at rest, so `dV_j = 0` and `dA_j = a₀ ×
+/// S_j` with `a₀ = −g`, which vanishes for the translations (a rigid motion
+/// of the whole robot changes only the direction of gravity in the base
+/// frame). Within one multi-column joint, moving coordinate `j` also turns
+/// the joint's own `S_i` (by `S_j × S_i`); that rotation cancels the rigid
+/// part `S_j ×* F_j` of the force's change, so those entries pair `S_i` with
+/// the non-rigid part only. No allocation.
+///
+/// # Panics
+/// If `model.nq() != NQ`, `model.nv() != NV`, or the model has mimic joints.
+pub fn floating_rnea_derivatives<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &nalgebra::SVector<f64, NQ>,
+    v: &crate::floating::VelocityVector<NV>,
+    a: &crate::floating::VelocityVector<NV>,
+) -> FloatingRneaDerivatives<NV> {
+    use crate::floating::{VelocityMatrix, VelocityVector};
+    assert_eq!(model.nq(), NQ, "model nq does not match NQ");
+    assert_eq!(model.nv(), NV, "model nv does not match NV");
+    assert!(
+        model.mimic_joints().next().is_none(),
+        "the generic algorithms model independent joints only"
+    );
+    let bodies = model.bodies();
+    let parent = |i: usize| model.joints[i].parent;
+    // Per body (at most NV of them).
+    let mut pose = [RigidTransform::identity(); NV];
+    let mut vel = [Motion::zero(); NV];
+    let mut acc = [Motion::zero(); NV];
+    let mut ic = [SpatialInertia::zero(); NV];
+    let mut ic_rate = [SpatialInertia::zero(); NV];
+    let mut momentum = [Force::zero(); NV];
+    let mut force = [Force::zero(); NV];
+    // Per velocity coordinate.
+    let mut s = [Motion::zero(); NV];
+    let mut dv = [Motion::zero(); NV];
+    let mut da = [Motion::zero(); NV];
+    let base_acceleration = Motion::new(Vector3::zeros(), -gravity);
+    for i in 0..bodies {
+        let joint = &model.joints[i];
+        let local = joint.transform(q.as_slice());
+        let (v_p, a_p) = match parent(i) {
+            Some(p) => {
+                pose[i] = pose[p].compose(&local);
+                (vel[p], acc[p])
+            }
+            None => {
+                pose[i] = local;
+                (Motion::zero(), base_acceleration)
+            }
+        };
+        vel[i] = v_p;
+        acc[i] = a_p;
+        for (k, c) in joint.v_range().enumerate() {
+            s[c] = pose[i].act_motion(&joint.motion_column(k));
+            dv[c] = v_p.cross(&s[c]);
+            da[c] = a_p.cross(&s[c]) + v_p.cross(&dv[c]);
+            vel[i] += s[c] * v[c];
+            // d/dt (S v_j) in world axes = S v̇_j + v_λ × S v_j.
+            acc[i] += s[c] * a[c] + dv[c] * v[c];
+        }
+        let inertia = pose[i].act_inertia(&SpatialInertia::from(&joint.inertia));
+        momentum[i] = inertia * vel[i];
+        force[i] = inertia * acc[i] + vel[i].cross_force(&momentum[i]);
+        ic_rate[i] = inertia_rate(&inertia, &vel[i]);
+        ic[i] = inertia;
+    }
+    for i in (0..bodies).rev() {
+        if let Some(p) = parent(i) {
+            let (c, r, m, f) = (ic[i], ic_rate[i], momentum[i], force[i]);
+            ic[p] += c;
+            ic_rate[p] += r;
+            momentum[p] += m;
+            force[p] += f;
+        }
+    }
+    let mut out = FloatingRneaDerivatives {
+        tau: VelocityVector::<NV>::zeros(),
+        dtau_dq: VelocityMatrix::<NV>::zeros(),
+        dtau_dv: VelocityMatrix::<NV>::zeros(),
+        mass_matrix: VelocityMatrix::<NV>::zeros(),
+    };
+    for b in 0..bodies {
+        for j in model.joints[b].v_range() {
+            out.tau[j] = s[j].dot(&force[b]);
+            let rho = ic[b] * s[j];
+            let s_p = s[j].cross_force(&momentum[b]);
+            let rate_s = ic_rate[b] * s[j];
+            let beta = rate_s - s_p;
+            let non_rigid = ic[b] * da[j] + ic_rate[b] * dv[j] + dv[j].cross_force(&momentum[b]);
+            let df_dq = non_rigid + s[j].cross_force(&force[b]);
+            let df_dv = ic[b] * dv[j] * 2.0 + rate_s + s_p;
+            // Rows of j's own joint and of the ancestors' joints.
+            let mut row = Some(b);
+            while let Some(r) = row {
+                let f = if r == b { &non_rigid } else { &df_dq };
+                for i in model.joints[r].v_range() {
+                    out.dtau_dq[(i, j)] = s[i].dot(f);
+                    out.dtau_dv[(i, j)] = s[i].dot(&df_dv);
+                    let m = s[i].dot(&rho);
+                    out.mass_matrix[(i, j)] = m;
+                    out.mass_matrix[(j, i)] = m;
+                }
+                row = parent(r);
+            }
+            // Row j, columns of the strict ancestors' joints.
+            let mut up = parent(b);
+            while let Some(r) = up {
+                for c in model.joints[r].v_range() {
+                    out.dtau_dq[(j, c)] = dv[c].dot(&beta) + da[c].dot(&rho);
+                    out.dtau_dv[(j, c)] = 2.0 * dv[c].dot(&rho) + s[c].dot(&beta);
+                }
+                up = parent(r);
+            }
+        }
+    }
+    out
+}

@@ -24,14 +24,17 @@ pub struct GenerateArgs {
     #[arg(long)]
     parameters: bool,
     /// Also emit derivatives: jacobian_dot, tip_bias_acceleration and the
-    /// derivatives of gravity, inverse and forward dynamics.
+    /// derivatives of gravity, inverse and forward dynamics. With
+    /// --floating-base, derivatives with respect to q are NV × NV, in the
+    /// tangent space of `integrate` (column j: d/dε f(integrate(q, ε e_j))).
     #[arg(long)]
     derivatives: bool,
     /// Floating base: a free-flyer at the root link. `q` starts with the base
     /// position and unit quaternion `[x y z, qx qy qz qw]` (world frame), `v`
     /// with the base's twist in the base frame, linear first; constants `NQ`
-    /// and `NV`; only fk/jacobian, M, C, g, ID, FD, energies and
-    /// centroidal_momentum_matrix are emitted.
+    /// and `NV`; fk/jacobian, M, C, g, ID, FD, energies and
+    /// centroidal_momentum_matrix are emitted (and the derivatives with
+    /// --derivatives; not with --parameters, which is refused).
     #[arg(long)]
     floating_base: bool,
     /// Refuse a URDF that loads only with warnings (non-physical inertias,
