@@ -95,7 +95,8 @@ fn opts() -> Options {
     }
 }
 
-/// The per-tip suffixes of a lowered module (`""` for a single tip).
+/// The per-tip suffixes of a lowered module: `""` (the first tip) and
+/// `_<tip>` for each tip when there are several.
 fn suffixes(l: &Lowered) -> Vec<String> {
     let names: Vec<String> = l
         .specs
@@ -103,7 +104,7 @@ fn suffixes(l: &Lowered) -> Vec<String> {
         .filter(|s| s.name.starts_with("jacobian_dot"))
         .map(|s| s.name.trim_start_matches("jacobian_dot").to_string())
         .collect();
-    assert_eq!(names.len(), l.tips.len());
+    assert!(names.len() == l.tips.len() + usize::from(l.tips.len() > 1));
     names
 }
 

@@ -189,7 +189,12 @@ pub struct FloatingRneaDerivatives<const NV: usize> {
 /// frame). Within one multi-column joint, moving coordinate `j` also turns
 /// the joint's own `S_i` (by `S_j × S_i`); that rotation cancels the rigid
 /// part `S_j ×* F_j` of the force's change, so those entries pair `S_i` with
-/// the non-rigid part only. No allocation.
+/// the non-rigid part only. And the velocity product of a joint is `v_λ × S
+/// v_j` (with `v_λ` its parent's velocity), where the one-column derivation
+/// may write `v × S_j v_j`: with several columns the difference, `(S v_j) ×
+/// S_j`, enters the `∂/∂v` entries as `I^c ((S v_j) × S_j)` (zero for one
+/// column). Derived for the free-flyer (a root, its parent the world at
+/// rest); the model's other joints have one column. No allocation.
 ///
 /// # Panics
 /// If `model.nq() != NQ`, `model.nv() != NV`, or the model has mimic joints.
@@ -217,6 +222,8 @@ pub fn floating_rnea_derivatives<const NQ: usize, const NV: usize>(
     let mut ic_rate = [SpatialInertia::zero(); NV];
     let mut momentum = [Force::zero(); NV];
     let mut force = [Force::zero(); NV];
+    // The joint's own velocity `S v_j`, world axes.
+    let mut own = [Motion::zero(); NV];
     // Per velocity coordinate.
     let mut s = [Motion::zero(); NV];
     let mut dv = [Motion::zero(); NV];
@@ -241,10 +248,11 @@ pub fn floating_rnea_derivatives<const NQ: usize, const NV: usize>(
             s[c] = pose[i].act_motion(&joint.motion_column(k));
             dv[c] = v_p.cross(&s[c]);
             da[c] = a_p.cross(&s[c]) + v_p.cross(&dv[c]);
-            vel[i] += s[c] * v[c];
+            own[i] += s[c] * v[c];
             // d/dt (S v_j) in world axes = S v̇_j + v_λ × S v_j.
             acc[i] += s[c] * a[c] + dv[c] * v[c];
         }
+        vel[i] += own[i];
         let inertia = pose[i].act_inertia(&SpatialInertia::from(&joint.inertia));
         momentum[i] = inertia * vel[i];
         force[i] = inertia * acc[i] + vel[i].cross_force(&momentum[i]);
@@ -275,7 +283,9 @@ pub fn floating_rnea_derivatives<const NQ: usize, const NV: usize>(
             let beta = rate_s - s_p;
             let non_rigid = ic[b] * da[j] + ic_rate[b] * dv[j] + dv[j].cross_force(&momentum[b]);
             let df_dq = non_rigid + s[j].cross_force(&force[b]);
-            let df_dv = ic[b] * dv[j] * 2.0 + rate_s + s_p;
+            // The velocity product of j's joint is `v_λ × S v_j`, not `v × S_j v_j`
+            // as the one-column derivation pairs it: `I^c (S v_j × S_j)` restores it.
+            let df_dv = ic[b] * dv[j] * 2.0 + rate_s + s_p + ic[b] * own[b].cross(&s[j]);
             // Rows of j's own joint and of the ancestors' joints.
             let mut row = Some(b);
             while let Some(r) = row {
@@ -294,7 +304,9 @@ pub fn floating_rnea_derivatives<const NQ: usize, const NV: usize>(
             while let Some(r) = up {
                 for c in model.joints[r].v_range() {
                     out.dtau_dq[(j, c)] = dv[c].dot(&beta) + da[c].dot(&rho);
-                    out.dtau_dv[(j, c)] = 2.0 * dv[c].dot(&rho) + s[c].dot(&beta);
+                    out.dtau_dv[(j, c)] = 2.0 * dv[c].dot(&rho)
+                        + s[c].dot(&beta)
+                        + own[r].cross(&s[c]).dot(&rho);
                 }
                 up = parent(r);
             }
