@@ -535,11 +535,7 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
 /// has fewer operations for this robot (noted in the function's docs).
 fn inverse_dynamics_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
     if l.sm.model.is_floating() {
-        let out = forward_mode_id_derivatives(l, qd, qdd);
-        let ops = l.sm.g.op_count(&out).total();
-        l.notes.push(format!(
-            " Formulation: forward-mode differentiation of the unrolled RNE, {ops} operations."
-        ));
+        let out = floating_id_derivatives(l, qd, qdd);
         l.notes.push(TANGENT_NOTE.to_string());
         return out;
     }
@@ -581,7 +577,7 @@ fn build_forward_dynamics_derivatives(
     let (nv, nq) = (l.sm.model.nv(), tangent_width(l));
     let qd = l.sm.qd.clone();
     let did = if floating {
-        forward_mode_id_derivatives(l, &qd, &fd)
+        floating_id_derivatives(l, &qd, &fd)
     } else {
         analytic_id_derivatives(l, &qd, &fd)
     };
@@ -617,7 +613,7 @@ fn build_forward_dynamics_derivatives(
     }
     if floating {
         let out = l.cheaper(
-            ("`−M⁻¹ ∂τ/∂x` with the forward-mode derivatives of the RNE at `q̈` held fixed and the `Lᵀ D L` factorisation of `M`", by_solve),
+            ("`−M⁻¹ ∂τ/∂x` with those derivatives of the RNE at `q̈` held fixed and the `Lᵀ D L` factorisation of `M`", by_solve),
             ("forward-mode differentiation of the unrolled `Lᵀ D L` solve", forward),
         );
         l.notes.push(TANGENT_NOTE.to_string());
@@ -627,6 +623,22 @@ fn build_forward_dynamics_derivatives(
         ("`−M⁻¹ ∂τ/∂x` with the RSS 2018 derivatives of the RNE and the `Lᵀ D L` factorisation of `M`", by_solve),
         ("forward-mode differentiation of the unrolled `Lᵀ D L` solve", forward),
     ))
+}
+
+/// `(∂τ/∂q, ∂τ/∂q̇)` on a floating base at `q̈ = qdd` held fixed: the RSS
+/// 2018 recursions with a free-flyer root, or forward-mode differentiation
+/// of the unrolled RNE through `integrate`, whichever has fewer operations
+/// (noted in the function's docs).
+fn floating_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let gravity = l.gravity;
+    let (mut analytic, dqd) =
+        rnea_derivatives::floating_rnea_derivatives(&mut l.sm, qd, qdd, &gravity);
+    analytic.extend(dqd);
+    let forward = forward_mode_id_derivatives(l, qd, qdd);
+    l.cheaper(
+        ("the RSS 2018 recursions with a free-flyer root, in the base frame", analytic),
+        ("forward-mode differentiation of the unrolled RNE through `integrate`", forward),
+    )
 }
 
 /// The doc note of the floating-base derivatives with respect to `q`.

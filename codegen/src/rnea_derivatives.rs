@@ -344,3 +344,184 @@ fn inertia_rate(g: &mut Graph, c: &SymInertia, v: &SymMotion) -> SymInertia {
         rotational,
     }
 }
+
+/// One velocity column of a body's joint: its motion in the anchor frame,
+/// and the coordinate it drives with the factor (a mimic joint's multiplier).
+#[derive(Clone, Copy)]
+struct Column {
+    s: SymMotion,
+    dv: SymMotion,
+    da: SymMotion,
+    coordinate: usize,
+    factor: f64,
+}
+
+/// [`rnea_derivatives`] on a floating base, `∂/∂q` in the tangent space of
+/// `integrate` (nv × nv, as `∂τ/∂q̇`): the recursions with one motion per
+/// velocity coordinate, as the runtime's `floating_rnea_derivatives` (whose
+/// documentation derives the two terms a multi-column joint adds), in the
+/// frame of the root body (the base frame: the free-flyer's columns are the
+/// unit twists, its parent the world at rest with acceleration `−Rᵀ g`).
+pub fn floating_rnea_derivatives(
+    sm: &mut SymModel,
+    qd: &[Id],
+    qdd: &[Id],
+    gravity: &Vector3<f64>,
+) -> (Vec<Id>, Vec<Id>) {
+    let n = sm.model.bodies();
+    let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
+    let (frame, base_acceleration) = frames(sm, gravity, 0);
+    let mut cols: Vec<Vec<Column>> = Vec::with_capacity(n);
+    let mut v: Vec<SymMotion> = Vec::with_capacity(n);
+    let mut own: Vec<SymMotion> = Vec::with_capacity(n);
+    let mut a: Vec<SymMotion> = Vec::with_capacity(n);
+    let mut ic: Vec<SymInertia> = Vec::with_capacity(n);
+    let mut ic_rate: Vec<SymInertia> = Vec::with_capacity(n);
+    let mut momentum: Vec<SymForce> = Vec::with_capacity(n);
+    let mut force: Vec<SymForce> = Vec::with_capacity(n);
+    for i in 0..n {
+        let joint = sm.joint(i);
+        let inertia = sm.inertia(i);
+        let g = &mut sm.g;
+        let (v_p, a_p) = match parents[i] {
+            Some(p) => (v[p], a[p]),
+            None => (
+                SymMotion::zero(g),
+                base_acceleration[i].expect("roots have one"),
+            ),
+        };
+        let pose = frame[i];
+        // (local motion, rate of q̇, rate of q̈, coordinate, factor) per column.
+        let local: Vec<(SymMotion, Id, Id, usize, f64)> = if joint.is_free_flyer() {
+            let k = joint.joint.idx_v;
+            crate::joint::SymJoint::free_columns(g)
+                .into_iter()
+                .enumerate()
+                .map(|(c, s)| (s, qd[k + c], qdd[k + c], k + c, 1.0))
+                .collect()
+        } else {
+            let (k, f) = joint.driver();
+            let (r, rr) = (joint.rate(g, qd), joint.rate(g, qdd));
+            vec![(joint.motion_subspace(g), r, rr, k, f)]
+        };
+        let mut w = SymMotion::zero(g);
+        let mut acc = a_p;
+        let mut body_cols = Vec::with_capacity(local.len());
+        for (m, rate, rate2, coordinate, factor) in local {
+            let s = act_motion(g, &pose, &m);
+            let dv = cross(g, &v_p, &s);
+            let a_x_s = cross(g, &a_p, &s);
+            let v_x_dv = cross(g, &v_p, &dv);
+            let da = a_x_s.add(g, &v_x_dv);
+            let s_rate = s.scale(g, rate);
+            w = w.add(g, &s_rate);
+            let s_rate2 = s.scale(g, rate2);
+            let dv_rate = dv.scale(g, rate);
+            acc = acc.add(g, &s_rate2);
+            acc = acc.add(g, &dv_rate);
+            body_cols.push(Column {
+                s,
+                dv,
+                da,
+                coordinate,
+                factor,
+            });
+        }
+        v.push(v_p.add(g, &w));
+        own.push(w);
+        a.push(acc);
+        cols.push(body_cols);
+        let world = pose.act_inertia(g, &inertia);
+        let p = world.mul_motion(g, &v[i]);
+        let ia = world.mul_motion(g, &a[i]);
+        force.push(v[i].add_cross_force(g, &ia, &p));
+        momentum.push(p);
+        ic_rate.push(inertia_rate(g, &world, &v[i]));
+        ic.push(world);
+    }
+    for i in (0..n).rev() {
+        if let Some(p) = parents[i] {
+            let g = &mut sm.g;
+            ic[p] = ic[p].add(g, &ic[i]);
+            ic_rate[p] = ic_rate[p].add(g, &ic_rate[i]);
+            momentum[p] = momentum[p].add(g, &momentum[i]);
+            force[p] = force[p].add(g, &force[i]);
+        }
+    }
+    let nv = sm.model.nv();
+    let g = &mut sm.g;
+    let zero = g.zero();
+    let mut dq = vec![zero; nv * nv];
+    let mut dqd = vec![zero; nv * nv];
+    let mut put = |g: &mut Graph, row: &Column, col: &Column, eq: Id, eqd: Id| {
+        let k = g.constant(row.factor * col.factor);
+        let (x, y) = (g.mul(k, eq), g.mul(k, eqd));
+        let i = row.coordinate * nv + col.coordinate;
+        dq[i] = g.add(dq[i], x);
+        dqd[i] = g.add(dqd[i], y);
+    };
+    for b in 0..n {
+        let multi = cols[b].len() > 1;
+        for j in cols[b].clone() {
+            let rho = ic[b].mul_motion(g, &j.s);
+            let s_p = cross_force(g, &j.s, &momentum[b]);
+            let rate_s = ic_rate[b].mul_motion(g, &j.s);
+            let beta = rate_s.sub(g, &s_p);
+            let non_rigid = {
+                let t1 = ic[b].mul_motion(g, &j.da);
+                let t2 = ic_rate[b].mul_motion(g, &j.dv);
+                let t = t1.add(g, &t2);
+                j.dv.add_cross_force(g, &t, &momentum[b])
+            };
+            let df_dq = j.s.add_cross_force(g, &non_rigid, &force[b]);
+            let df_dqd = {
+                let two_dv = {
+                    let two = g.constant(2.0);
+                    j.dv.scale(g, two)
+                };
+                let t = ic[b].mul_motion(g, &two_dv);
+                let t = t.add(g, &rate_s);
+                let mut t = t.add(g, &s_p);
+                if multi {
+                    // The joint's velocity product is v_λ × S v_j (see the runtime).
+                    let wxs = cross(g, &own[b], &j.s);
+                    let c = ic[b].mul_motion(g, &wxs);
+                    t = t.add(g, &c);
+                }
+                t
+            };
+            let mut row = Some(b);
+            while let Some(r) = row {
+                // Within j's own joint, S_i turns with the move: only the
+                // non-rigid part of the force's change remains.
+                let f = if r == b { non_rigid } else { df_dq };
+                for i in cols[r].clone() {
+                    let (eq, eqd) = (i.s.dot(g, &f), i.s.dot(g, &df_dqd));
+                    put(g, &i, &j, eq, eqd);
+                }
+                row = parents[r];
+            }
+            let mut up = parents[b];
+            while let Some(r) = up {
+                for c in cols[r].clone() {
+                    let x = c.dv.dot(g, &beta);
+                    let y = c.da.dot(g, &rho);
+                    let eq = g.add(x, y);
+                    let two = g.constant(2.0);
+                    let x = c.dv.dot(g, &rho);
+                    let x = g.mul(two, x);
+                    let y = c.s.dot(g, &beta);
+                    let mut eqd = g.add(x, y);
+                    if cols[r].len() > 1 {
+                        let wxs = cross(g, &own[r], &c.s);
+                        let z = wxs.dot(g, &rho);
+                        eqd = g.add(eqd, z);
+                    }
+                    put(g, &j, &c, eq, eqd);
+                }
+                up = parents[r];
+            }
+        }
+    }
+    (dq, dqd)
+}
