@@ -83,9 +83,12 @@ fn main() {
         ),
     ];
     for (name, feet) in floating {
+        // The quadruped with the derivatives, as the bundled module; the
+        // humanoid without (they would more than double its compile time).
         let mut builder = symdyn_codegen::Builder::new(format!("../generated/robots/{name}.urdf"))
             .module_name(&format!("{name}_floating"))
-            .floating_base(true);
+            .floating_base(true)
+            .derivatives(name == "quadruped");
         for foot in feet {
             builder = builder.tip(foot);
         }

@@ -2,7 +2,9 @@
 //! the quadruped (Unitree A1, 12 joints + free-flyer, NV = 18) and the
 //! humanoid (Unitree H2, 31 joints + free-flyer, NV = 37) against the generic
 //! floating-base reference (`symdyn_runtime::floating`) on the same inputs,
-//! after checking that they agree: FK of all feet, M, g, ID and FD.
+//! after checking that they agree: FK of all feet, M, g, ID and FD; and the
+//! quadruped's derivatives (∂ID against the generic RSS recursions and central
+//! differences of the generated ID; ∂FD, ∂g, J̇, J̇ v).
 //!
 //! `cargo bench -p symdyn-benches --bench floating` (filter: `-- quadruped/`).
 
@@ -134,6 +136,92 @@ macro_rules! bench_robot {
     }};
 }
 
+/// Central differences of the generated ID of the quadruped: `∂τ/∂q` along
+/// the tangent directions through `integrate`, `∂τ/∂v` per coordinate (the
+/// naive way to the derivatives, 4 NV evaluations of ID).
+fn quadruped_id_central_differences(
+    q: &SVector<f64, { quadruped_floating::NQ }>,
+    v: &[f64; quadruped_floating::NV],
+    a: &[f64; quadruped_floating::NV],
+) -> ([[f64; quadruped_floating::NV]; quadruped_floating::NV], [[f64; quadruped_floating::NV]; quadruped_floating::NV]) {
+    use quadruped_floating as m;
+    const NV: usize = m::NV;
+    let h = 1e-6;
+    let (mut dq, mut dv) = ([[0.0; NV]; NV], [[0.0; NV]; NV]);
+    for j in 0..NV {
+        let e = SVector::<f64, NV>::from_fn(|k, _| if k == j { h } else { 0.0 });
+        let (p, n): ([f64; m::NQ], [f64; m::NQ]) = (
+            symdyn_runtime::free_flyer::integrate(q, &e, 1.0).into(),
+            symdyn_runtime::free_flyer::integrate(q, &e, -1.0).into(),
+        );
+        let qa: [f64; m::NQ] = (*q).into();
+        let (tp, tn) = (m::inverse_dynamics(&p, v, a), m::inverse_dynamics(&n, v, a));
+        let (mut vp, mut vn) = (*v, *v);
+        vp[j] += h;
+        vn[j] -= h;
+        let (up, un) = (m::inverse_dynamics(&qa, &vp, a), m::inverse_dynamics(&qa, &vn, a));
+        for i in 0..NV {
+            dq[i][j] = (tp[i] - tn[i]) / (2.0 * h);
+            dv[i][j] = (up[i] - un[i]) / (2.0 * h);
+        }
+    }
+    (dq, dv)
+}
+
+/// The quadruped's derivatives: generated ∂ID against the generic RSS
+/// recursions (`floating_rnea_derivatives`) and central differences of the
+/// generated ID, ∂FD, ∂g, J̇ and J̇ v (the ID, FD and g rows above are the
+/// functions they differentiate), after checking the agreement.
+fn bench_quadruped_derivatives(c: &mut Criterion) {
+    use quadruped_floating as m;
+    use symdyn_runtime::rnea_derivatives::floating_rnea_derivatives;
+    const NV: usize = m::NV;
+    let model = load("quadruped");
+    let g = Vector3::from(m::GRAVITY);
+    let x = inputs::<{ m::NQ }, NV>(&model, 7);
+    let qs: Vec<SVector<f64, { m::NQ }>> = x.q.iter().map(|q| SVector::from(*q)).collect();
+    let vs: Vec<SVector<f64, NV>> = x.v.iter().map(|v| SVector::from(*v)).collect();
+    let acc: Vec<SVector<f64, NV>> = x.a.iter().map(|a| SVector::from(*a)).collect();
+    for i in 0..NI {
+        let (dq, dv) = m::inverse_dynamics_derivatives(&x.q[i], &x.v[i], &x.a[i]);
+        let want = floating_rnea_derivatives(&model, &g, &qs[i], &vs[i], &acc[i]);
+        close(&dq.concat(), want.dtau_dq.transpose().as_slice(), "∂τ/∂q");
+        close(&dv.concat(), want.dtau_dv.transpose().as_slice(), "∂τ/∂v");
+    }
+    let mut case = |function: &str, library: &str, f: &mut dyn FnMut(usize)| {
+        let mut group = c.benchmark_group(format!("quadruped/{function}"));
+        group.bench_function(library, |b| {
+            let mut i = 0usize;
+            b.iter(|| {
+                i = (i + 1) & (NI - 1);
+                f(i)
+            })
+        });
+        group.finish();
+    };
+    case("inverse_dynamics_derivatives", "generated", &mut |i| {
+        black_box(m::inverse_dynamics_derivatives(black_box(&x.q[i]), &x.v[i], &x.a[i]));
+    });
+    case("inverse_dynamics_derivatives", "generic", &mut |i| {
+        black_box(floating_rnea_derivatives(&model, &g, black_box(&qs[i]), &vs[i], &acc[i]));
+    });
+    case("inverse_dynamics_derivatives", "central differences of generated ID", &mut |i| {
+        black_box(quadruped_id_central_differences(black_box(&qs[i]), &x.v[i], &x.a[i]));
+    });
+    case("forward_dynamics_derivatives", "generated", &mut |i| {
+        black_box(m::forward_dynamics_derivatives(black_box(&x.q[i]), &x.v[i], &x.tau[i]));
+    });
+    case("gravity_derivatives", "generated", &mut |i| {
+        black_box(m::gravity_derivatives(black_box(&x.q[i])));
+    });
+    case("jacobian_dot_fr_foot", "generated", &mut |i| {
+        black_box(m::jacobian_dot_fr_foot(black_box(&x.q[i]), &x.v[i]));
+    });
+    case("tip_bias_acceleration_fr_foot", "generated", &mut |i| {
+        black_box(m::tip_bias_acceleration_fr_foot(black_box(&x.q[i]), &x.v[i]));
+    });
+}
+
 fn main() {
     let mut c = Criterion::default()
         .sample_size(40)
@@ -147,6 +235,7 @@ fn main() {
         [fk_fr_foot, fk_fl_foot, fk_rr_foot, fk_rl_foot],
         ["FR_foot", "FL_foot", "RR_foot", "RL_foot"]
     );
+    bench_quadruped_derivatives(&mut c);
     bench_robot!(
         c,
         "humanoid",

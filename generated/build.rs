@@ -52,10 +52,12 @@ fn main() {
         std::process::exit(1);
     }
     // The quadruped on a floating base (a free-flyer at the trunk), with the
-    // four feet as tips.
+    // four feet as tips and the derivatives (about 8 s more CPU to compile:
+    // 10.7 s against 3.2 s for the module alone, BENCHMARKS.md).
     let mut quadruped = symdyn_codegen::Builder::new("robots/quadruped.urdf")
         .module_name("quadruped")
-        .floating_base(true);
+        .floating_base(true)
+        .derivatives(true);
     for foot in ["FR_foot", "FL_foot", "RR_foot", "RL_foot"] {
         quadruped = quadruped.tip(foot);
     }

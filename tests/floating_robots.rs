@@ -355,3 +355,57 @@ fn readme_whole_body_example() {
     assert!((id - jc.transpose() * f - tau).norm() < 1e-9 * weight);
     assert!(m.cholesky().is_some());
 }
+
+/// The compiled quadruped's derivatives (its module is generated with
+/// `derivatives(true)`): `∂τ/∂q`, `∂τ/∂v` against the generic recursions
+/// (`floating_rnea_derivatives`, exact to rounding: 1e-9), `∂g/∂q` the
+/// same at rest, `∂v̇/∂x = −M⁻¹ ∂τ/∂x` at `v̇ = FD` and `∂v̇/∂τ · M = 1`, `J̇ v`
+/// against central differences of the compiled Jacobian along `integrate(q,
+/// t v)` (h = 1e-6: truncation and rounding below 1e-9 of the scale here, the
+/// bound 1e-6 of it). The interpreted expressions are checked against finite
+/// differences of every function in tests/floating_derivatives.rs; this is
+/// the emitted code.
+#[test]
+fn compiled_quadruped_derivatives_match_the_generic_recursions() {
+    use symdyn_runtime::rnea_derivatives::floating_rnea_derivatives;
+    let m = model("quadruped");
+    let g = Vector3::from(quadruped::GRAVITY);
+    let mut r = rng(33);
+    let rows = |x: &[[f64; NV]; NV]| x.concat();
+    let generic_rows = |x: &SMatrix<f64, NV, NV>| flat(x);
+    for _ in 0..4 {
+        let (q, v, a) = state(&mut r, &m);
+        let tau: [f64; NV] = std::array::from_fn(|_| r.random_range(-10.0..10.0));
+        let (qv, vv, av) = (SVector::from(q), SVector::from(v), SVector::from(a));
+        let want = floating_rnea_derivatives(&m, &g, &qv, &vv, &av);
+        let (dq, dv) = quadruped::inverse_dynamics_derivatives(&q, &v, &a);
+        assert!(rel(&rows(&dq), &generic_rows(&want.dtau_dq)) < 1e-9, "∂τ/∂q");
+        assert!(rel(&rows(&dv), &generic_rows(&want.dtau_dv)) < 1e-9, "∂τ/∂v");
+        let zero = SVector::<f64, NV>::zeros();
+        let rest = floating_rnea_derivatives(&m, &g, &qv, &zero, &zero);
+        let dg = quadruped::gravity_derivatives(&q);
+        assert!(rel(&rows(&dg), &generic_rows(&rest.dtau_dq)) < 1e-9, "∂g/∂q");
+
+        let (fq, fv, minv) = quadruped::forward_dynamics_derivatives(&q, &v, &tau);
+        let mm = SMatrix::<f64, NV, NV>::from_row_slice(&quadruped::mass_matrix(&q).concat());
+        let mi = SMatrix::<f64, NV, NV>::from_row_slice(&rows(&minv));
+        assert!(rel(flat(&(mi * mm)).as_slice(), flat(&SMatrix::<f64, NV, NV>::identity()).as_slice()) < 1e-9, "M⁻¹ M");
+        let acc = SVector::from(quadruped::forward_dynamics(&q, &v, &tau));
+        let at = floating_rnea_derivatives(&m, &g, &qv, &vv, &acc);
+        let (want_q, want_v) = (-mi * at.dtau_dq, -mi * at.dtau_dv);
+        assert!(rel(&rows(&fq), &flat(&want_q)) < 1e-9, "∂v̇/∂q");
+        assert!(rel(&rows(&fv), &flat(&want_v)) < 1e-9, "∂v̇/∂v");
+
+        let h = 1e-6;
+        let jac = |t: f64| {
+            let qt: [f64; NQ] = integrate(&qv, &vv, t).into();
+            quadruped::jacobian_rl_foot(&qt).concat()
+        };
+        let (jp, jm) = (jac(h), jac(-h));
+        let numeric: Vec<f64> = jp.iter().zip(&jm).map(|(p, q)| (p - q) / (2.0 * h)).collect();
+        let jd = quadruped::jacobian_dot_rl_foot(&q, &v);
+        assert!(rel(&jd.concat(), &numeric) < 1e-6, "J̇");
+        let jdv: Vec<f64> = (0..6).map(|i| (0..NV).map(|c| jd[i][c] * v[c]).sum()).collect();
+        assert!(rel(&quadruped::tip_bias_acceleration_rl_foot(&q, &v), &jdv) < 1e-12, "J̇ v");
+    }
+}

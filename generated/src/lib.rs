@@ -77,7 +77,10 @@ pub mod ur5e_split {
 /// trunk's twist in the trunk frame (linear first) and the joint rates (`NV =
 /// 18`); `fk_<foot>`/`jacobian_<foot>` for the four feet in the world frame,
 /// `mass_matrix`, `gravity`, `inverse_dynamics`, `forward_dynamics` (free
-/// flight), the energies and `centroidal_momentum_matrix`. Integrate with
+/// flight), the energies and `centroidal_momentum_matrix`; and the
+/// derivatives (`inverse_dynamics_derivatives`, `forward_dynamics_derivatives`,
+/// `gravity_derivatives`, `jacobian_dot_<foot>`, `tip_bias_acceleration_<foot>`),
+/// `∂/∂q` in the tangent space of `integrate` (NV × NV). Integrate with
 /// `symdyn_runtime::free_flyer::integrate`.
 ///
 /// ```
