@@ -143,7 +143,10 @@ fn quadruped_id_central_differences(
     q: &SVector<f64, { quadruped_floating::NQ }>,
     v: &[f64; quadruped_floating::NV],
     a: &[f64; quadruped_floating::NV],
-) -> ([[f64; quadruped_floating::NV]; quadruped_floating::NV], [[f64; quadruped_floating::NV]; quadruped_floating::NV]) {
+) -> (
+    [[f64; quadruped_floating::NV]; quadruped_floating::NV],
+    [[f64; quadruped_floating::NV]; quadruped_floating::NV],
+) {
     use quadruped_floating as m;
     const NV: usize = m::NV;
     let h = 1e-6;
@@ -159,7 +162,10 @@ fn quadruped_id_central_differences(
         let (mut vp, mut vn) = (*v, *v);
         vp[j] += h;
         vn[j] -= h;
-        let (up, un) = (m::inverse_dynamics(&qa, &vp, a), m::inverse_dynamics(&qa, &vn, a));
+        let (up, un) = (
+            m::inverse_dynamics(&qa, &vp, a),
+            m::inverse_dynamics(&qa, &vn, a),
+        );
         for i in 0..NV {
             dq[i][j] = (tp[i] - tn[i]) / (2.0 * h);
             dv[i][j] = (up[i] - un[i]) / (2.0 * h);
@@ -200,16 +206,38 @@ fn bench_quadruped_derivatives(c: &mut Criterion) {
         group.finish();
     };
     case("inverse_dynamics_derivatives", "generated", &mut |i| {
-        black_box(m::inverse_dynamics_derivatives(black_box(&x.q[i]), &x.v[i], &x.a[i]));
+        black_box(m::inverse_dynamics_derivatives(
+            black_box(&x.q[i]),
+            &x.v[i],
+            &x.a[i],
+        ));
     });
     case("inverse_dynamics_derivatives", "generic", &mut |i| {
-        black_box(floating_rnea_derivatives(&model, &g, black_box(&qs[i]), &vs[i], &acc[i]));
+        black_box(floating_rnea_derivatives(
+            &model,
+            &g,
+            black_box(&qs[i]),
+            &vs[i],
+            &acc[i],
+        ));
     });
-    case("inverse_dynamics_derivatives", "central differences of generated ID", &mut |i| {
-        black_box(quadruped_id_central_differences(black_box(&qs[i]), &x.v[i], &x.a[i]));
-    });
+    case(
+        "inverse_dynamics_derivatives",
+        "central differences of generated ID",
+        &mut |i| {
+            black_box(quadruped_id_central_differences(
+                black_box(&qs[i]),
+                &x.v[i],
+                &x.a[i],
+            ));
+        },
+    );
     case("forward_dynamics_derivatives", "generated", &mut |i| {
-        black_box(m::forward_dynamics_derivatives(black_box(&x.q[i]), &x.v[i], &x.tau[i]));
+        black_box(m::forward_dynamics_derivatives(
+            black_box(&x.q[i]),
+            &x.v[i],
+            &x.tau[i],
+        ));
     });
     case("gravity_derivatives", "generated", &mut |i| {
         black_box(m::gravity_derivatives(black_box(&x.q[i])));
@@ -218,7 +246,10 @@ fn bench_quadruped_derivatives(c: &mut Criterion) {
         black_box(m::jacobian_dot_fr_foot(black_box(&x.q[i]), &x.v[i]));
     });
     case("tip_bias_acceleration_fr_foot", "generated", &mut |i| {
-        black_box(m::tip_bias_acceleration_fr_foot(black_box(&x.q[i]), &x.v[i]));
+        black_box(m::tip_bias_acceleration_fr_foot(
+            black_box(&x.q[i]),
+            &x.v[i],
+        ));
     });
 }
 

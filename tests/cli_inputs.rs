@@ -468,3 +468,34 @@ fn simulate_says_when_a_run_has_not_settled_or_is_unstable() {
     );
     assert!(!err.contains("computed torque, exact model"), "{err}");
 }
+
+#[test]
+fn floating_base_takes_the_derivatives_but_not_the_parameters() {
+    let (o, _) = run(&[
+        "generate",
+        "--robot",
+        "quadruped",
+        "--floating-base",
+        "--derivatives",
+        "--tip",
+        "FR_foot",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let src = stdout(&o);
+    assert!(src.contains(
+        "pub fn inverse_dynamics_derivatives(\n    q: &[f64; NQ],\n    qd: &[f64; NV],\n    qdd: &[f64; NV],\n) -> ([[f64; NV]; NV], [[f64; NV]; NV])"
+    ));
+    assert!(src.contains("pub fn gravity_derivatives(q: &[f64; NQ]) -> [[f64; NV]; NV]"));
+    assert!(src.contains("pub fn jacobian_dot(q: &[f64; NQ], qd: &[f64; NV]) -> [[f64; NV]; 6]"));
+    assert!(src.contains("tangent space"));
+    fails_with(
+        &[
+            "generate",
+            "--robot",
+            "quadruped",
+            "--floating-base",
+            "--parameters",
+        ],
+        &["parameters", "derivatives do work"],
+    );
+}

@@ -135,13 +135,27 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         let d = eval("inverse_dynamics_derivatives", &[qs, &v, &a]);
         let id_q = |x: &[f64]| eval("inverse_dynamics", &[x, &v, &a]);
         let id_v = |x: &[f64]| eval("inverse_dynamics", &[qs, x, &a]);
-        close(&d[..n2], &tangent_fd::<NQ, NV>(&id_q, &q), 1e-6, &format!("{ctx}: ∂τ/∂q"));
-        close(&d[n2..], &euclid_fd(&id_v, &v), 1e-6, &format!("{ctx}: ∂τ/∂v"));
+        close(
+            &d[..n2],
+            &tangent_fd::<NQ, NV>(&id_q, &q),
+            1e-6,
+            &format!("{ctx}: ∂τ/∂q"),
+        );
+        close(
+            &d[n2..],
+            &euclid_fd(&id_v, &v),
+            1e-6,
+            &format!("{ctx}: ∂τ/∂v"),
+        );
         // The base translation columns vanish: moving the whole robot
         // rigidly changes only gravity's direction in the base frame.
         for i in 0..NV {
             for j in 0..3 {
-                assert!(d[i * NV + j].abs() < 1e-12, "{ctx}: ∂τ_{i}/∂q_{j} = {}", d[i * NV + j]);
+                assert!(
+                    d[i * NV + j].abs() < 1e-12,
+                    "{ctx}: ∂τ_{i}/∂q_{j} = {}",
+                    d[i * NV + j]
+                );
             }
         }
 
@@ -151,7 +165,12 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         let want = floating_rnea_derivatives(model, &gravity, &q, &va, &aa);
         let mut expected = row_major(&want.dtau_dq);
         expected.extend(row_major(&want.dtau_dv));
-        close(&d, &expected, 1e-9, &format!("{ctx}: generated and generic ∂ID"));
+        close(
+            &d,
+            &expected,
+            1e-9,
+            &format!("{ctx}: generated and generic ∂ID"),
+        );
         close(
             &eval("mass_matrix", &[qs]),
             &row_major(&want.mass_matrix),
@@ -169,14 +188,33 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         let fd_q = |x: &[f64]| eval("forward_dynamics", &[x, &v, &tau]);
         let fd_v = |x: &[f64]| eval("forward_dynamics", &[qs, x, &tau]);
         let fd_t = |x: &[f64]| eval("forward_dynamics", &[qs, &v, x]);
-        close(&d[..n2], &tangent_fd::<NQ, NV>(&fd_q, &q), 1e-6, &format!("{ctx}: ∂v̇/∂q"));
-        close(&d[n2..2 * n2], &euclid_fd(&fd_v, &v), 1e-6, &format!("{ctx}: ∂v̇/∂v"));
-        close(&d[2 * n2..], &euclid_fd(&fd_t, &tau), 1e-6, &format!("{ctx}: ∂v̇/∂τ"));
+        close(
+            &d[..n2],
+            &tangent_fd::<NQ, NV>(&fd_q, &q),
+            1e-6,
+            &format!("{ctx}: ∂v̇/∂q"),
+        );
+        close(
+            &d[n2..2 * n2],
+            &euclid_fd(&fd_v, &v),
+            1e-6,
+            &format!("{ctx}: ∂v̇/∂v"),
+        );
+        close(
+            &d[2 * n2..],
+            &euclid_fd(&fd_t, &tau),
+            1e-6,
+            &format!("{ctx}: ∂v̇/∂τ"),
+        );
         // ∂v̇/∂τ = M⁻¹: times M is the identity.
         let m = eval("mass_matrix", &[qs]);
         let minv = &d[2 * n2..];
         let product: Vec<f64> = (0..n2)
-            .map(|k| (0..NV).map(|c| minv[(k / NV) * NV + c] * m[c * NV + k % NV]).sum())
+            .map(|k| {
+                (0..NV)
+                    .map(|c| minv[(k / NV) * NV + c] * m[c * NV + k % NV])
+                    .sum()
+            })
             .collect();
         let identity: Vec<f64> = (0..n2).map(|k| f64::from(k / NV == k % NV)).collect();
         close(&product, &identity, 1e-9, &format!("{ctx}: M⁻¹ M"));
@@ -185,7 +223,11 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         for s in suffixes(&l) {
             let jac = |t: f64| eval(&format!("jacobian{s}"), &[integrate(&q, &va, t).as_slice()]);
             let (jp, jm) = (jac(H), jac(-H));
-            let want: Vec<f64> = jp.iter().zip(&jm).map(|(p, m)| (p - m) / (2.0 * H)).collect();
+            let want: Vec<f64> = jp
+                .iter()
+                .zip(&jm)
+                .map(|(p, m)| (p - m) / (2.0 * H))
+                .collect();
             let jd = eval(&format!("jacobian_dot{s}"), &[qs, &v]);
             close(&jd, &want, 1e-6, &format!("{ctx}: jacobian_dot{s}"));
             let bias: Vec<f64> = (0..6)

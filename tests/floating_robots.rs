@@ -379,17 +379,32 @@ fn compiled_quadruped_derivatives_match_the_generic_recursions() {
         let (qv, vv, av) = (SVector::from(q), SVector::from(v), SVector::from(a));
         let want = floating_rnea_derivatives(&m, &g, &qv, &vv, &av);
         let (dq, dv) = quadruped::inverse_dynamics_derivatives(&q, &v, &a);
-        assert!(rel(&rows(&dq), &generic_rows(&want.dtau_dq)) < 1e-9, "∂τ/∂q");
-        assert!(rel(&rows(&dv), &generic_rows(&want.dtau_dv)) < 1e-9, "∂τ/∂v");
+        assert!(
+            rel(&rows(&dq), &generic_rows(&want.dtau_dq)) < 1e-9,
+            "∂τ/∂q"
+        );
+        assert!(
+            rel(&rows(&dv), &generic_rows(&want.dtau_dv)) < 1e-9,
+            "∂τ/∂v"
+        );
         let zero = SVector::<f64, NV>::zeros();
         let rest = floating_rnea_derivatives(&m, &g, &qv, &zero, &zero);
         let dg = quadruped::gravity_derivatives(&q);
-        assert!(rel(&rows(&dg), &generic_rows(&rest.dtau_dq)) < 1e-9, "∂g/∂q");
+        assert!(
+            rel(&rows(&dg), &generic_rows(&rest.dtau_dq)) < 1e-9,
+            "∂g/∂q"
+        );
 
         let (fq, fv, minv) = quadruped::forward_dynamics_derivatives(&q, &v, &tau);
         let mm = SMatrix::<f64, NV, NV>::from_row_slice(&quadruped::mass_matrix(&q).concat());
         let mi = SMatrix::<f64, NV, NV>::from_row_slice(&rows(&minv));
-        assert!(rel(flat(&(mi * mm)).as_slice(), flat(&SMatrix::<f64, NV, NV>::identity()).as_slice()) < 1e-9, "M⁻¹ M");
+        assert!(
+            rel(
+                flat(&(mi * mm)).as_slice(),
+                flat(&SMatrix::<f64, NV, NV>::identity()).as_slice()
+            ) < 1e-9,
+            "M⁻¹ M"
+        );
         let acc = SVector::from(quadruped::forward_dynamics(&q, &v, &tau));
         let at = floating_rnea_derivatives(&m, &g, &qv, &vv, &acc);
         let (want_q, want_v) = (-mi * at.dtau_dq, -mi * at.dtau_dv);
@@ -402,10 +417,19 @@ fn compiled_quadruped_derivatives_match_the_generic_recursions() {
             quadruped::jacobian_rl_foot(&qt).concat()
         };
         let (jp, jm) = (jac(h), jac(-h));
-        let numeric: Vec<f64> = jp.iter().zip(&jm).map(|(p, q)| (p - q) / (2.0 * h)).collect();
+        let numeric: Vec<f64> = jp
+            .iter()
+            .zip(&jm)
+            .map(|(p, q)| (p - q) / (2.0 * h))
+            .collect();
         let jd = quadruped::jacobian_dot_rl_foot(&q, &v);
         assert!(rel(&jd.concat(), &numeric) < 1e-6, "J̇");
-        let jdv: Vec<f64> = (0..6).map(|i| (0..NV).map(|c| jd[i][c] * v[c]).sum()).collect();
-        assert!(rel(&quadruped::tip_bias_acceleration_rl_foot(&q, &v), &jdv) < 1e-12, "J̇ v");
+        let jdv: Vec<f64> = (0..6)
+            .map(|i| (0..NV).map(|c| jd[i][c] * v[c]).sum())
+            .collect();
+        assert!(
+            rel(&quadruped::tip_bias_acceleration_rl_foot(&q, &v), &jdv) < 1e-12,
+            "J̇ v"
+        );
     }
 }

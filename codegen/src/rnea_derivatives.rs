@@ -10,6 +10,10 @@
 //! of the body-frame RNE must. The per-body work is larger (base-frame
 //! inertias and their rates), so which formulation is cheaper depends on the
 //! robot: [`crate::functions`] emits the one with fewer operations.
+//!
+//! On a floating base, [`floating_rnea_derivatives`] runs the same recursions
+//! with the free-flyer as a six-column root joint, `∂/∂q` in the tangent
+//! space of `integrate` (nv × nv).
 
 use nalgebra::Vector3;
 

@@ -304,9 +304,8 @@ pub fn floating_rnea_derivatives<const NQ: usize, const NV: usize>(
             while let Some(r) = up {
                 for c in model.joints[r].v_range() {
                     out.dtau_dq[(j, c)] = dv[c].dot(&beta) + da[c].dot(&rho);
-                    out.dtau_dv[(j, c)] = 2.0 * dv[c].dot(&rho)
-                        + s[c].dot(&beta)
-                        + own[r].cross(&s[c]).dot(&rho);
+                    out.dtau_dv[(j, c)] =
+                        2.0 * dv[c].dot(&rho) + s[c].dot(&beta) + own[r].cross(&s[c]).dot(&rho);
                 }
                 up = parent(r);
             }
