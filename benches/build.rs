@@ -84,7 +84,7 @@ fn main() {
     ];
     for (name, feet) in floating {
         // The quadruped with the derivatives, as the bundled module; the
-        // humanoid without (they would more than double its compile time).
+        // humanoid without (41 s more CPU to compile, BENCHMARKS.md).
         let mut builder = symdyn_codegen::Builder::new(format!("../generated/robots/{name}.urdf"))
             .module_name(&format!("{name}_floating"))
             .floating_base(true)

@@ -52,8 +52,8 @@ fn main() {
         std::process::exit(1);
     }
     // The quadruped on a floating base (a free-flyer at the trunk), with the
-    // four feet as tips and the derivatives (about 8 s more CPU to compile:
-    // 10.7 s against 3.2 s for the module alone, BENCHMARKS.md).
+    // four feet as tips and the derivatives (about 6 s more CPU to compile:
+    // 9.4 s against 3.0 s for the module alone, BENCHMARKS.md).
     let mut quadruped = symdyn_codegen::Builder::new("robots/quadruped.urdf")
         .module_name("quadruped")
         .floating_base(true)
