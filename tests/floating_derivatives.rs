@@ -7,7 +7,8 @@
 //! (`rnea_derivatives::floating_rnea_derivatives`); `∂v̇/∂τ · M = 1`. On random
 //! floating trees (chains and branches of 1..=6 joints: revolute, continuous,
 //! prismatic, fixed joints merged, rotated inertia frames) and on the bundled
-//! quadruped (Unitree A1). The expressions are interpreted
+//! quadruped (Unitree A1), and a gripper arm with mimic joints (against
+//! central differences only). The expressions are interpreted
 //! (`Lowered::eval`); the compiled quadruped module is checked in
 //! tests/floating_robots.rs.
 //!
@@ -16,7 +17,8 @@
 //! third derivatives of order 1–100 here, both terms stay below ~1e-8 of the
 //! scale `max(1, |f|, |f'|)`. The bound, 1e-6 of that scale, leaves two
 //! orders of margin and still fails on any wrong term (they are of order
-//! one). Generated and generic derivatives are exact to rounding: 1e-9.
+//! one). The gripper arm, whose light fingers make `v̇` large, takes `h = 1e-4`
+//! (see its test). Generated and generic derivatives are exact to rounding: 1e-9.
 
 // Index loops mirror the formulas (J[r][c], M[i][j]).
 #![allow(clippy::needless_range_loop)]
@@ -29,8 +31,6 @@ use symdyn_runtime::free_flyer::integrate;
 use symdyn_runtime::rnea_derivatives::floating_rnea_derivatives;
 use symdyn_runtime::testing::{RandomRobotSpec, random_configuration, random_urdf, rng};
 use symdyn_runtime::{Base, Model};
-
-const H: f64 = 1e-6;
 
 fn close(got: &[f64], want: &[f64], bound: f64, what: &str) {
     assert_eq!(got.len(), want.len(), "{what}");
@@ -56,31 +56,32 @@ fn row_major<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Vec<f64>
 fn tangent_fd<const NQ: usize, const NV: usize>(
     f: &dyn Fn(&[f64]) -> Vec<f64>,
     q: &SVector<f64, NQ>,
+    h: f64,
 ) -> Vec<f64> {
     let m = f(q.as_slice()).len();
     let mut out = vec![0.0; m * NV];
     for j in 0..NV {
         let e = SVector::<f64, NV>::from_fn(|k, _| if k == j { 1.0 } else { 0.0 });
-        let (p, n) = (integrate(q, &e, H), integrate(q, &e, -H));
+        let (p, n) = (integrate(q, &e, h), integrate(q, &e, -h));
         let (fp, fm) = (f(p.as_slice()), f(n.as_slice()));
         for i in 0..m {
-            out[i * NV + j] = (fp[i] - fm[i]) / (2.0 * H);
+            out[i * NV + j] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
     out
 }
 
 /// Central differences of `f` with respect to a Euclidean vector `x`.
-fn euclid_fd(f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64]) -> Vec<f64> {
+fn euclid_fd(f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64], h: f64) -> Vec<f64> {
     let (m, n) = (f(x).len(), x.len());
     let mut out = vec![0.0; m * n];
     for j in 0..n {
         let (mut p, mut q) = (x.to_vec(), x.to_vec());
-        p[j] += H;
-        q[j] -= H;
+        p[j] += h;
+        q[j] -= h;
         let (fp, fm) = (f(&p), f(&q));
         for i in 0..m {
-            out[i * n + j] = (fp[i] - fm[i]) / (2.0 * H);
+            out[i * n + j] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
     out
@@ -108,7 +109,13 @@ fn suffixes(l: &Lowered) -> Vec<String> {
     names
 }
 
-fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, samples: usize) {
+/// Every check at `samples` random states, central differences with step `h`.
+fn check<const NQ: usize, const NV: usize>(
+    model: &Model,
+    r: &mut ChaCha8Rng,
+    samples: usize,
+    h: f64,
+) {
     let l = lower(model, &opts()).unwrap();
     let ctx = model.source.clone();
     let eval = |name: &str, args: &[&[f64]]| {
@@ -127,7 +134,7 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         let g = |x: &[f64]| eval("gravity", &[x]);
         close(
             &eval("gravity_derivatives", &[qs]),
-            &tangent_fd::<NQ, NV>(&g, &q),
+            &tangent_fd::<NQ, NV>(&g, &q, h),
             1e-6,
             &format!("{ctx}: ∂g/∂q"),
         );
@@ -137,13 +144,13 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         let id_v = |x: &[f64]| eval("inverse_dynamics", &[qs, x, &a]);
         close(
             &d[..n2],
-            &tangent_fd::<NQ, NV>(&id_q, &q),
+            &tangent_fd::<NQ, NV>(&id_q, &q, h),
             1e-6,
             &format!("{ctx}: ∂τ/∂q"),
         );
         close(
             &d[n2..],
-            &euclid_fd(&id_v, &v),
+            &euclid_fd(&id_v, &v, h),
             1e-6,
             &format!("{ctx}: ∂τ/∂v"),
         );
@@ -159,30 +166,33 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
             }
         }
 
-        // Against the generic recursions, a separate implementation.
+        // Against the generic recursions, a separate implementation (which
+        // models independent joints only).
         let va = SVector::<f64, NV>::from(v);
-        let aa = SVector::<f64, NV>::from(a);
-        let want = floating_rnea_derivatives(model, &gravity, &q, &va, &aa);
-        let mut expected = row_major(&want.dtau_dq);
-        expected.extend(row_major(&want.dtau_dv));
-        close(
-            &d,
-            &expected,
-            1e-9,
-            &format!("{ctx}: generated and generic ∂ID"),
-        );
-        close(
-            &eval("mass_matrix", &[qs]),
-            &row_major(&want.mass_matrix),
-            1e-9,
-            &format!("{ctx}: generic M"),
-        );
-        close(
-            &eval("inverse_dynamics", &[qs, &v, &a]),
-            want.tau.as_slice(),
-            1e-9,
-            &format!("{ctx}: generic τ"),
-        );
+        if model.mimic_joints().next().is_none() {
+            let aa = SVector::<f64, NV>::from(a);
+            let want = floating_rnea_derivatives(model, &gravity, &q, &va, &aa);
+            let mut expected = row_major(&want.dtau_dq);
+            expected.extend(row_major(&want.dtau_dv));
+            close(
+                &d,
+                &expected,
+                1e-9,
+                &format!("{ctx}: generated and generic ∂ID"),
+            );
+            close(
+                &eval("mass_matrix", &[qs]),
+                &row_major(&want.mass_matrix),
+                1e-9,
+                &format!("{ctx}: generic M"),
+            );
+            close(
+                &eval("inverse_dynamics", &[qs, &v, &a]),
+                want.tau.as_slice(),
+                1e-9,
+                &format!("{ctx}: generic τ"),
+            );
+        }
 
         let d = eval("forward_dynamics_derivatives", &[qs, &v, &tau]);
         let fd_q = |x: &[f64]| eval("forward_dynamics", &[x, &v, &tau]);
@@ -190,19 +200,19 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         let fd_t = |x: &[f64]| eval("forward_dynamics", &[qs, &v, x]);
         close(
             &d[..n2],
-            &tangent_fd::<NQ, NV>(&fd_q, &q),
+            &tangent_fd::<NQ, NV>(&fd_q, &q, h),
             1e-6,
             &format!("{ctx}: ∂v̇/∂q"),
         );
         close(
             &d[n2..2 * n2],
-            &euclid_fd(&fd_v, &v),
+            &euclid_fd(&fd_v, &v, h),
             1e-6,
             &format!("{ctx}: ∂v̇/∂v"),
         );
         close(
             &d[2 * n2..],
-            &euclid_fd(&fd_t, &tau),
+            &euclid_fd(&fd_t, &tau, h),
             1e-6,
             &format!("{ctx}: ∂v̇/∂τ"),
         );
@@ -222,11 +232,11 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng, sa
         // J̇ = d/dt J(integrate(q, t v)) at t = 0, and J̇ v.
         for s in suffixes(&l) {
             let jac = |t: f64| eval(&format!("jacobian{s}"), &[integrate(&q, &va, t).as_slice()]);
-            let (jp, jm) = (jac(H), jac(-H));
+            let (jp, jm) = (jac(h), jac(-h));
             let want: Vec<f64> = jp
                 .iter()
                 .zip(&jm)
-                .map(|(p, m)| (p - m) / (2.0 * H))
+                .map(|(p, m)| (p - m) / (2.0 * h))
                 .collect();
             let jd = eval(&format!("jacobian_dot{s}"), &[qs, &v]);
             close(&jd, &want, 1e-6, &format!("{ctx}: jacobian_dot{s}"));
@@ -264,7 +274,7 @@ fn floating_derivatives_on_random_trees() {
         for spec in [RandomRobotSpec::chain(dof), RandomRobotSpec::tree(dof)] {
             let urdf = random_urdf(&mut r, &spec);
             let model = Model::from_urdf_str_with_base(&urdf, "<random>", Base::Floating).unwrap();
-            dispatch_floating!(dof, check(&model, &mut r, 3));
+            dispatch_floating!(dof, check(&model, &mut r, 3, 1e-6));
         }
     }
 }
@@ -276,5 +286,24 @@ fn floating_derivatives_on_the_quadruped() {
         env!("CARGO_MANIFEST_DIR")
     );
     let model = Model::from_urdf_file_with_base(&path, Base::Floating).unwrap();
-    check::<19, 18>(&model, &mut rng(132), 2);
+    check::<19, 18>(&model, &mut rng(132), 2, 1e-6);
+}
+
+/// A gripper arm with mimic joints (two fingers on one coordinate, a
+/// knuckle linkage) on a floating base: the derivatives against central
+/// differences only (the generic recursions take independent joints).
+///
+/// Step 1e-4: the fingers weigh grams, so `v̇` is large here and the rounding
+/// term `ε |v̇| / h` of `∂v̇/∂v` at h = 1e-6 reached 1.9e-5 against a scale of
+/// 8 (above the bound; at h = 1e-5 and 1e-4 the generated derivative agrees
+/// within it, so the discrepancy was the differences' rounding, not the
+/// derivative); at 1e-4 rounding is 100 times smaller and truncation
+/// `h²/6 · |f'''|` stays below the bound.
+#[test]
+fn floating_derivatives_with_mimic_joints() {
+    let path = format!("{}/tests/data/gripper_arm.urdf", env!("CARGO_MANIFEST_DIR"));
+    let model = Model::from_urdf_file_with_base(&path, Base::Floating).unwrap();
+    assert!(model.mimic_joints().next().is_some());
+    assert_eq!((model.nq(), model.nv()), (13, 12));
+    check::<13, 12>(&model, &mut rng(133), 2, 1e-4);
 }
