@@ -86,9 +86,12 @@ fn main() {
         ),
     ];
     for (name, feet) in floating {
+        // The quadruped with the derivatives, as the bundled module; the
+        // humanoid without (41 s more CPU to compile, BENCHMARKS.md).
         let mut builder = symdyn_codegen::Builder::new(format!("../generated/robots/{name}.urdf"))
             .module_name(&format!("{name}_floating"))
-            .floating_base(true);
+            .floating_base(true)
+            .derivatives(name == "quadruped");
         for foot in feet {
             builder = builder.tip(foot);
         }
