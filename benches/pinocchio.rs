@@ -60,6 +60,8 @@
 //!   generated C is the body-level factorisation, not Christoffel symbols).
 //! - `centroidal_momentum_matrix` (floating base): `computeCentroidalMap`
 //!   (A_G, rows linear then angular momentum about the CoM, world axes).
+//! - The floating quadruped's module has the derivatives too (not the
+//!   humanoid's): the three derivative cases below, in the tangent space.
 //! - With `--derivatives --parameters` (UR5e, Panda: `benches/build.rs`):
 //!   `gravity_derivatives`: `computeGeneralizedGravityDerivatives`;
 //!   `inverse_dynamics_derivatives`: `computeRNEADerivatives` (∂τ/∂q, ∂τ/∂q̇);
@@ -427,6 +429,28 @@ macro_rules! core_cases {
 macro_rules! extra_cases {
     ($g:ident, $inp:expr) => {{
         let inp = $inp;
+        let mut v: Vec<Case> = derivative_cases!($g, inp);
+        v.push(Case {
+            function: "regressor",
+            run: Box::new(|i| {
+                black_box($g::regressor(
+                    black_box(&inp.q[i]),
+                    black_box(&inp.qd[i]),
+                    black_box(&inp.qdd[i]),
+                ));
+            }),
+            output: Box::new(|i| flat(&$g::regressor(&inp.q[i], &inp.qd[i], &inp.qdd[i]))),
+        });
+        v
+    }};
+}
+
+/// The derivative cases (modules generated with `--derivatives`; on a
+/// floating base the derivatives in q are in the tangent space, NV columns,
+/// as Pinocchio's).
+macro_rules! derivative_cases {
+    ($g:ident, $inp:expr) => {{
+        let inp = $inp;
         let v: Vec<Case> = vec![
             Case {
                 function: "gravity_derivatives",
@@ -465,17 +489,6 @@ macro_rules! extra_cases {
                     [flat(&dq), flat(&dv)].concat()
                 }),
             },
-            Case {
-                function: "regressor",
-                run: Box::new(|i| {
-                    black_box($g::regressor(
-                        black_box(&inp.q[i]),
-                        black_box(&inp.qd[i]),
-                        black_box(&inp.qdd[i]),
-                    ));
-                }),
-                output: Box::new(|i| flat(&$g::regressor(&inp.q[i], &inp.qd[i], &inp.qdd[i]))),
-            },
         ];
         v
     }};
@@ -506,7 +519,7 @@ macro_rules! robot {
 /// `floating_base(true)` (`benches/build.rs`); `$feet` returns every foot's
 /// pose (`fk_feet`).
 macro_rules! floating_robot {
-    ($exe:expr, $rows:expr, $robot:literal, $urdf:expr, $g:ident, $feet:ident) => {{
+    ($exe:expr, $rows:expr, $robot:literal, $urdf:expr, $g:ident, $feet:ident, $derivatives:ident) => {{
         const NQ: usize = $g::NQ;
         const NV: usize = $g::NV;
         let urdf: String = $urdf;
@@ -536,8 +549,16 @@ macro_rules! floating_robot {
             }),
             output: Box::new(|i| flat(&$g::centroidal_momentum_matrix(&inp.q[i]))),
         });
+        floating_derivatives!($derivatives, $g, cases, inp);
         compare($robot, &mut pin, cases, $rows);
     }};
+}
+
+macro_rules! floating_derivatives {
+    (none, $g:ident, $cases:ident, $inp:expr) => {};
+    (derivatives, $g:ident, $cases:ident, $inp:expr) => {
+        $cases.extend(derivative_cases!($g, $inp));
+    };
 }
 
 /// The quadruped's four feet, world frame.
@@ -656,7 +677,8 @@ fn main() {
             "quadruped_floating",
             peers::urdf_path("quadruped"),
             quadruped_floating,
-            quadruped_feet
+            quadruped_feet,
+            derivatives
         );
     }
     if want("humanoid_floating") {
@@ -666,7 +688,8 @@ fn main() {
             "humanoid_floating",
             peers::urdf_path("humanoid"),
             humanoid_floating,
-            humanoid_feet
+            humanoid_feet,
+            none
         );
     }
     println!(
