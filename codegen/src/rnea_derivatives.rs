@@ -98,10 +98,7 @@ fn in_trunk_frames(
     let mut a: Vec<SymMotion> = Vec::with_capacity(n);
     let mut dv = Vec::with_capacity(n);
     let mut da = Vec::with_capacity(n);
-    let mut ic: Vec<SymInertia> = Vec::with_capacity(n);
-    let mut ic_rate: Vec<SymInertia> = Vec::with_capacity(n);
-    let mut momentum: Vec<SymForce> = Vec::with_capacity(n);
-    let mut force: Vec<SymForce> = Vec::with_capacity(n);
+    let mut bodies = Subtrees::with_capacity(n);
     for i in 0..n {
         let joint = sm.joint(i);
         let inertia = sm.inertia(i);
@@ -129,24 +126,14 @@ fn in_trunk_frames(
         da.push(a_x_s.add(g, &v_x_dv));
         dv.push(dvi);
         s.push(si);
-        let world = pose.act_inertia(g, &inertia);
-        let p = world.mul_motion(g, &v[i]);
-        let ia = world.mul_motion(g, &a[i]);
-        force.push(v[i].add_cross_force(g, &ia, &p));
-        momentum.push(p);
-        ic_rate.push(inertia_rate(g, &world, &v[i]));
-        ic.push(world);
+        bodies.push(g, &pose, &inertia, &v[i], &a[i]);
     }
-    // Subtree sums: children follow their parents.
-    for i in (0..n).rev() {
-        if let Some(p) = parents[i] {
-            let g = &mut sm.g;
-            ic[p] = ic[p].add(g, &ic[i]);
-            ic_rate[p] = ic_rate[p].add(g, &ic_rate[i]);
-            momentum[p] = momentum[p].add(g, &momentum[i]);
-            force[p] = force[p].add(g, &force[i]);
-        }
-    }
+    let Subtrees {
+        ic,
+        ic_rate,
+        momentum,
+        force,
+    } = bodies.summed(&mut sm.g, &parents);
     // Body-level entries, then mapped to coordinates (a mimic joint's row and
     // column go to its source's, times the multiplier).
     let (nv, nq) = (sm.model.nv(), sm.model.nq());
@@ -270,6 +257,59 @@ fn frames(
     )
 }
 
+/// Per body, in the anchor frame: the spatial inertia `I`, its rate `İ`, the
+/// momentum `I v` and the force `I a + v ×* I v`; after [`Subtrees::summed`],
+/// the same of each body's subtree.
+struct Subtrees {
+    ic: Vec<SymInertia>,
+    ic_rate: Vec<SymInertia>,
+    momentum: Vec<SymForce>,
+    force: Vec<SymForce>,
+}
+
+impl Subtrees {
+    fn with_capacity(n: usize) -> Self {
+        Subtrees {
+            ic: Vec::with_capacity(n),
+            ic_rate: Vec::with_capacity(n),
+            momentum: Vec::with_capacity(n),
+            force: Vec::with_capacity(n),
+        }
+    }
+
+    /// The next body's terms: `inertia` (body frame) moved by `pose`, with
+    /// its velocity `v` and acceleration `a` in the anchor frame.
+    fn push(
+        &mut self,
+        g: &mut Graph,
+        pose: &SymTransform,
+        inertia: &SymInertia,
+        v: &SymMotion,
+        a: &SymMotion,
+    ) {
+        let world = pose.act_inertia(g, inertia);
+        let p = world.mul_motion(g, v);
+        let ia = world.mul_motion(g, a);
+        self.force.push(v.add_cross_force(g, &ia, &p));
+        self.momentum.push(p);
+        self.ic_rate.push(inertia_rate(g, &world, v));
+        self.ic.push(world);
+    }
+
+    /// Summed over subtrees (bodies in model order: children follow their parents).
+    fn summed(mut self, g: &mut Graph, parents: &[Option<usize>]) -> Self {
+        for i in (0..parents.len()).rev() {
+            if let Some(p) = parents[i] {
+                self.ic[p] = self.ic[p].add(g, &self.ic[i]);
+                self.ic_rate[p] = self.ic_rate[p].add(g, &self.ic_rate[i]);
+                self.momentum[p] = self.momentum[p].add(g, &self.momentum[i]);
+                self.force[p] = self.force[p].add(g, &self.force[i]);
+            }
+        }
+        self
+    }
+}
+
 /// `x⁻¹ = (Rᵀ, −Rᵀ p)`.
 fn inverse(g: &mut Graph, x: &SymTransform) -> SymTransform {
     let r: [[Id; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| x.r[j][i]));
@@ -379,10 +419,7 @@ pub fn floating_rnea_derivatives(
     let mut v: Vec<SymMotion> = Vec::with_capacity(n);
     let mut own: Vec<SymMotion> = Vec::with_capacity(n);
     let mut a: Vec<SymMotion> = Vec::with_capacity(n);
-    let mut ic: Vec<SymInertia> = Vec::with_capacity(n);
-    let mut ic_rate: Vec<SymInertia> = Vec::with_capacity(n);
-    let mut momentum: Vec<SymForce> = Vec::with_capacity(n);
-    let mut force: Vec<SymForce> = Vec::with_capacity(n);
+    let mut bodies = Subtrees::with_capacity(n);
     for i in 0..n {
         let joint = sm.joint(i);
         let inertia = sm.inertia(i);
@@ -435,23 +472,14 @@ pub fn floating_rnea_derivatives(
         own.push(w);
         a.push(acc);
         cols.push(body_cols);
-        let world = pose.act_inertia(g, &inertia);
-        let p = world.mul_motion(g, &v[i]);
-        let ia = world.mul_motion(g, &a[i]);
-        force.push(v[i].add_cross_force(g, &ia, &p));
-        momentum.push(p);
-        ic_rate.push(inertia_rate(g, &world, &v[i]));
-        ic.push(world);
+        bodies.push(g, &pose, &inertia, &v[i], &a[i]);
     }
-    for i in (0..n).rev() {
-        if let Some(p) = parents[i] {
-            let g = &mut sm.g;
-            ic[p] = ic[p].add(g, &ic[i]);
-            ic_rate[p] = ic_rate[p].add(g, &ic_rate[i]);
-            momentum[p] = momentum[p].add(g, &momentum[i]);
-            force[p] = force[p].add(g, &force[i]);
-        }
-    }
+    let Subtrees {
+        ic,
+        ic_rate,
+        momentum,
+        force,
+    } = bodies.summed(&mut sm.g, &parents);
     let nv = sm.model.nv();
     let g = &mut sm.g;
     let zero = g.zero();
