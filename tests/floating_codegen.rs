@@ -19,6 +19,7 @@ use rand_chacha::ChaCha8Rng;
 use symdyn_codegen::{GenerateErrorKind, Lowered, Options, generate, lower};
 use symdyn_runtime::Base;
 use symdyn_runtime::Model;
+use symdyn_runtime::dispatch_floating;
 use symdyn_runtime::floating;
 use symdyn_runtime::testing::{RandomRobotSpec, random_configuration, random_urdf, rng};
 
@@ -180,20 +181,6 @@ fn check<const NQ: usize, const NV: usize>(model: &Model, r: &mut ChaCha8Rng) {
     }
 }
 
-macro_rules! dispatch_floating {
-    ($dof:expr, $f:ident ( $($arg:expr),* )) => {
-        match $dof {
-            1 => $f::<8, 7>($($arg),*),
-            2 => $f::<9, 8>($($arg),*),
-            3 => $f::<10, 9>($($arg),*),
-            4 => $f::<11, 10>($($arg),*),
-            5 => $f::<12, 11>($($arg),*),
-            6 => $f::<13, 12>($($arg),*),
-            n => panic!("no dispatch for {n} joints"),
-        }
-    };
-}
-
 #[test]
 fn generated_floating_base_matches_the_generic_reference() {
     let mut r = rng(21);
@@ -201,7 +188,7 @@ fn generated_floating_base_matches_the_generic_reference() {
         for spec in [RandomRobotSpec::chain(dof), RandomRobotSpec::tree(dof)] {
             let urdf = random_urdf(&mut r, &spec);
             let model = Model::from_urdf_str_with_base(&urdf, "<random>", Base::Floating).unwrap();
-            dispatch_floating!(dof, check(&model, &mut r));
+            dispatch_floating!(dof, check::<NQ, NV>(&model, &mut r));
         }
     }
 }

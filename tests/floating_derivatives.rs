@@ -27,6 +27,7 @@ use nalgebra::{SMatrix, SVector, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use symdyn_codegen::{Lowered, Options, lower};
+use symdyn_runtime::dispatch_floating;
 use symdyn_runtime::free_flyer::integrate;
 use symdyn_runtime::rnea_derivatives::floating_rnea_derivatives;
 use symdyn_runtime::testing::{RandomRobotSpec, random_configuration, random_urdf, rng};
@@ -253,20 +254,6 @@ fn check<const NQ: usize, const NV: usize>(
     }
 }
 
-macro_rules! dispatch_floating {
-    ($dof:expr, $f:ident ( $($arg:expr),* )) => {
-        match $dof {
-            1 => $f::<8, 7>($($arg),*),
-            2 => $f::<9, 8>($($arg),*),
-            3 => $f::<10, 9>($($arg),*),
-            4 => $f::<11, 10>($($arg),*),
-            5 => $f::<12, 11>($($arg),*),
-            6 => $f::<13, 12>($($arg),*),
-            n => panic!("no dispatch for {n} joints"),
-        }
-    };
-}
-
 #[test]
 fn floating_derivatives_on_random_trees() {
     let mut r = rng(131);
@@ -274,7 +261,7 @@ fn floating_derivatives_on_random_trees() {
         for spec in [RandomRobotSpec::chain(dof), RandomRobotSpec::tree(dof)] {
             let urdf = random_urdf(&mut r, &spec);
             let model = Model::from_urdf_str_with_base(&urdf, "<random>", Base::Floating).unwrap();
-            dispatch_floating!(dof, check(&model, &mut r, 3, 1e-6));
+            dispatch_floating!(dof, check::<NQ, NV>(&model, &mut r, 3, 1e-6));
         }
     }
 }

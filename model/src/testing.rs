@@ -365,6 +365,24 @@ macro_rules! dispatch_dof {
     };
 }
 
+/// [`dispatch_dof!`] for a floating base: calls `f::<NQ, NV>` with
+/// `NQ = 7 + n`, `NV = 6 + n` for a run-time number of joints `n` in `1..=6`:
+/// `dispatch_floating!(joints, check::<NQ, NV>(&model, &mut rng))`.
+#[macro_export]
+macro_rules! dispatch_floating {
+    ($joints:expr, $f:ident :: <NQ, NV> ( $($arg:expr),* $(,)? )) => {
+        match $joints {
+            1 => $f::<8, 7>($($arg),*),
+            2 => $f::<9, 8>($($arg),*),
+            3 => $f::<10, 9>($($arg),*),
+            4 => $f::<11, 10>($($arg),*),
+            5 => $f::<12, 11>($($arg),*),
+            6 => $f::<13, 12>($($arg),*),
+            n => panic!("dispatch_floating!: {n} joints is outside 1..=6"),
+        }
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -86,7 +86,7 @@ pub use symdyn_model as model;
 pub use symdyn_model::spatial;
 /// Random robots for property tests (re-exported `symdyn_model::testing`).
 #[cfg(feature = "testing")]
-pub use symdyn_model::{dispatch_dof, testing};
+pub use symdyn_model::{dispatch_dof, dispatch_floating, testing};
 
 #[cfg(feature = "std")]
 pub use coriolis::{christoffel, coriolis_matrix};

@@ -32,6 +32,7 @@
 use nalgebra::{SMatrix, SVector, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use symdyn_runtime::dispatch_floating;
 use symdyn_runtime::floating::{
     self, center_of_mass, centroidal_momentum, centroidal_momentum_matrix, crba, fk_jacobian,
     forward_dynamics, generalized_gravity, kinetic_energy, potential_energy, rnea,
@@ -46,21 +47,6 @@ const STATES: usize = 6;
 
 fn gravity() -> Vector3<f64> {
     Vector3::new(0.0, 0.0, -9.81)
-}
-
-/// Calls `f::<NQ, NV>` for a floating model with `dof` joints (`1..=6`).
-macro_rules! dispatch_floating {
-    ($dof:expr, $f:ident ( $($arg:expr),* )) => {
-        match $dof {
-            1 => $f::<8, 7>($($arg),*),
-            2 => $f::<9, 8>($($arg),*),
-            3 => $f::<10, 9>($($arg),*),
-            4 => $f::<11, 10>($($arg),*),
-            5 => $f::<12, 11>($($arg),*),
-            6 => $f::<13, 12>($($arg),*),
-            n => panic!("no dispatch for {n} joints"),
-        }
-    };
 }
 
 /// Random floating trees: chains and trees of 1..=6 joints, two each.
@@ -248,7 +234,7 @@ fn joint_rows_equal_the_fixed_base_robot_under_rotated_gravity() {
     let mut r = rng(4);
     for (model, urdf) in robots(5) {
         let fixed = Model::from_urdf_str(&urdf, "<random>").unwrap();
-        dispatch_floating!(model.nv() - 6, check(&model, &fixed, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &fixed, &mut r));
     }
 }
 
@@ -284,7 +270,7 @@ fn base_wrench_is_the_rate_of_centroidal_momentum() {
     }
     let mut r = rng(6);
     for (model, _) in robots(7) {
-        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &mut r));
     }
 }
 
@@ -332,7 +318,7 @@ fn lagrangian_identities_hold() {
     }
     let mut r = rng(8);
     for (model, _) in robots(9) {
-        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &mut r));
     }
 }
 
@@ -369,7 +355,7 @@ fn jacobians_are_derivatives_of_fk_through_integrate() {
     }
     let mut r = rng(10);
     for (model, _) in robots(11).into_iter().step_by(2) {
-        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &mut r));
     }
 }
 
@@ -409,7 +395,7 @@ fn mass_matrix_ignores_the_base_pose_and_gravity_a_horizontal_move() {
     }
     let mut r = rng(12);
     for (model, _) in robots(13).into_iter().step_by(3) {
-        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &mut r));
     }
 }
 
@@ -499,7 +485,7 @@ fn free_flight_conserves_momentum() {
     }
     let mut r = rng(15);
     for (model, _) in robots(16).into_iter().step_by(4) {
-        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &mut r));
     }
 }
 
@@ -557,7 +543,7 @@ fn coriolis_matrix_identities() {
     }
     let mut r = rng(18);
     for (model, _) in robots(19).into_iter().step_by(2) {
-        dispatch_floating!(model.nv() - 6, check(&model, &mut r));
+        dispatch_floating!(model.nv() - 6, check::<NQ, NV>(&model, &mut r));
     }
     fn fixed<const N: usize>(model: &Model, r: &mut ChaCha8Rng) {
         for _ in 0..STATES {
