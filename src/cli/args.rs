@@ -138,6 +138,23 @@ pub fn parse_lanes(s: &str) -> Result<usize, String> {
     }
 }
 
+/// Opens the CSV `path` (fields trimmed) and reads its header; errors name
+/// the file (and line 1 for the header).
+pub fn read_csv_header(
+    path: &Path,
+) -> Result<(csv::Reader<std::fs::File>, csv::StringRecord), CliError> {
+    let file = path.display();
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .map_err(|e| format!("{file}: cannot read: {e}"))?;
+    let header = reader
+        .headers()
+        .map_err(|e| format!("{file}: line 1: {e}"))?
+        .clone();
+    Ok((reader, header))
+}
+
 /// Writes the CSV `out` atomically: `fill` writes the records into a
 /// temporary file beside `out`, which is then renamed over it, so a failure
 /// never leaves half a file (the temporary is removed).

@@ -89,14 +89,7 @@ fn read_states<const N: usize>(
     args: &[Arg],
 ) -> Result<(Vec<State<N>>, Vec<u64>), CliError> {
     let file = path.display();
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| format!("{file}: cannot read: {e}"))?;
-    let header = reader
-        .headers()
-        .map_err(|e| format!("{file}: line 1: {e}"))?
-        .clone();
+    let (mut reader, header) = super::args::read_csv_header(path)?;
     let cols: Vec<&str> = header.iter().collect();
     for (k, c) in cols.iter().enumerate() {
         if let Some(first) = cols[..k].iter().position(|d| d == c) {

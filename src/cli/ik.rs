@@ -344,14 +344,7 @@ fn read_rows<const N: usize, R: Kinematics<N>>(
     path: &Path,
 ) -> Result<Vec<Row<N>>, CliError> {
     let file = path.display();
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| format!("{file}: cannot read: {e}"))?;
-    let header = reader
-        .headers()
-        .map_err(|e| format!("{file}: line 1: {e}"))?
-        .clone();
+    let (mut reader, header) = super::args::read_csv_header(path)?;
     let cols: Vec<&str> = header.iter().collect();
     let pose_cols = ["x", "y", "z", "qw", "qx", "qy", "qz"];
     if cols.len() < 7 || cols[..7] != pose_cols {
