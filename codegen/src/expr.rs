@@ -287,12 +287,49 @@ impl Graph {
                 let s = self.add(x, y);
                 return self.neg(s);
             }
-            (Node::Neg(x), _) if x == b => return self.zero(),
-            (_, Node::Neg(y)) if y == a => return self.zero(),
+            // (x + c) + k = x + (c + k): the offsets of a chain merge.
+            (Node::Const(k), Node::Add(..)) | (Node::Add(..), Node::Const(k)) => {
+                let sum = if self.value(a).is_some() { b } else { a };
+                if let Some((c, x)) = self.offset(sum) {
+                    let ck = self.constant(c + f64::from_bits(k));
+                    return self.add(x, ck);
+                }
+            }
             _ => {}
+        }
+        // Like terms: k₁·x + k₂·x = (k₁ + k₂)·x (with x + x = 2·x, x − x = 0),
+        // so that a term reached along two paths is one node.
+        let ((ka, xa), (kb, xb)) = (self.term(a), self.term(b));
+        if xa == xb {
+            return self.scale(ka + kb, xa);
         }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         self.intern(Node::Add(a, b))
+    }
+
+    /// `id` as `k · x` with a constant `k` (1 for a plain node).
+    fn term(&self, id: Id) -> (f64, Id) {
+        match self.node(id) {
+            Node::Neg(y) => {
+                let (k, x) = self.term(y);
+                (-k, x)
+            }
+            Node::Mul(c, x) => match self.value(c) {
+                Some(k) => (k, x),
+                None => (1.0, id),
+            },
+            _ => (1.0, id),
+        }
+    }
+
+    /// `id` as `x + c` with a constant `c`, if it is such a sum.
+    fn offset(&self, id: Id) -> Option<(f64, Id)> {
+        match self.node(id) {
+            Node::Add(p, x) | Node::Add(x, p) if self.value(p).is_some() => {
+                Some((self.value(p).expect("checked"), x))
+            }
+            _ => None,
+        }
     }
 
     /// `a − b`.
@@ -672,6 +709,46 @@ mod tests {
         let two = g.constant(2.0);
         let p2 = g.mul(two, p);
         assert_eq!(p2, x, "2·(0.5·x) folds to x");
+    }
+
+    #[test]
+    fn like_terms_and_offsets_merge() {
+        let mut g = Graph::new();
+        let x = g.input(0, 0);
+        let y = g.input(0, 1);
+        let xy = g.mul(x, y);
+        let k = |g: &mut Graph, c: f64, e: Id| {
+            let c = g.constant(c);
+            g.mul(c, e)
+        };
+        // A term reached along two paths: 0.0825·t + 0.0825·t is 0.165·t.
+        let a = k(&mut g, 0.0825, xy);
+        let twice = g.add(a, a);
+        assert_eq!(twice, k(&mut g, 0.165, xy));
+        let half = k(&mut g, 0.5, xy);
+        assert_eq!(g.add(half, half), xy, "0.5·t + 0.5·t is t");
+        let three = k(&mut g, 3.0, xy);
+        let nthree = g.neg(three);
+        let two = k(&mut g, 2.0, xy);
+        let sum = g.add(two, nthree);
+        assert_eq!(g.node(sum), Node::Neg(xy), "2·t − 3·t is −t");
+        let zero = g.zero();
+        assert_eq!(g.sub(three, three), zero);
+        let unlike = g.add(x, xy);
+        assert!(
+            matches!(g.node(unlike), Node::Add(..)),
+            "unlike terms stay a sum"
+        );
+        // Offsets: (x + 1) + 2 is x + 3, whichever side the constants are on.
+        let one = g.one();
+        let x1 = g.add(x, one);
+        let c2 = g.constant(2.0);
+        let c3 = g.constant(3.0);
+        let x3 = g.add(x, c3);
+        assert_eq!(g.add(x1, c2), x3);
+        assert_eq!(g.add(c2, x1), x3);
+        let m1 = g.constant(-1.0);
+        assert_eq!(g.add(x1, m1), x, "(x + 1) − 1 is x");
     }
 
     #[test]
