@@ -641,8 +641,7 @@ fn build_forward_dynamics_derivatives(
 /// (noted in the function's docs).
 fn floating_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
     let gravity = l.gravity;
-    let (mut analytic, dqd) =
-        rnea_derivatives::floating_rnea_derivatives(&mut l.sm, qd, qdd, &gravity);
+    let (mut analytic, dqd) = rnea_derivatives::rnea_derivatives(&mut l.sm, qd, qdd, &gravity);
     analytic.extend(dqd);
     let forward = forward_mode_id_derivatives(l, qd, qdd);
     l.cheaper(

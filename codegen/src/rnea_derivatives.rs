@@ -11,9 +11,9 @@
 //! inertias and their rates), so which formulation is cheaper depends on the
 //! robot: [`crate::functions`] emits the one with fewer operations.
 //!
-//! On a floating base, [`floating_rnea_derivatives`] runs the same recursions
-//! with the free-flyer as a six-column root joint, `∂/∂q` in the tangent
-//! space of `integrate` (nv × nv).
+//! Every joint contributes one motion per velocity column, so a floating
+//! base runs the same recursions with the free-flyer as a six-column root
+//! joint, `∂/∂q` in the tangent space of `integrate` (nv × nv).
 
 use nalgebra::Vector3;
 
@@ -22,9 +22,11 @@ use crate::kinematics::SymModel;
 use crate::spatial::{SymForce, SymInertia, SymMotion};
 use crate::sym::{SymOps, SymTransform, symmetric};
 
-/// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` under `gravity`, each nv × nq
-/// (resp. nv × nv) row-major. `qd`, `qdd` are velocity-sized ids (zeros give
-/// the derivatives of gravity, or of the bias forces).
+/// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` under `gravity`, each nv × nv
+/// row-major (on a fixed base `q` and `q̇` have the same size; on a floating
+/// base `∂/∂q` is taken in the tangent space of `integrate`, column `j`
+/// `d/dε τ(integrate(q, ε e_j))`). `qd`, `qdd` are velocity-sized ids
+/// (zeros give the derivatives of gravity, or of the bias forces).
 ///
 /// The pairings are the same in any frame fixed at this configuration. Each
 /// root body's subtree is expressed in the frame of one body of its trunk
@@ -79,128 +81,6 @@ pub(crate) fn trunks(sm: &SymModel) -> Vec<Vec<usize>> {
             }
         })
         .collect()
-}
-
-/// [`rnea_derivatives`] with each root subtree in the frame of the body
-/// `depth` down its trunk (the trunk's last body if it is shorter).
-fn in_trunk_frames(
-    sm: &mut SymModel,
-    qd: &[Id],
-    qdd: &[Id],
-    gravity: &Vector3<f64>,
-    depth: usize,
-) -> (Vec<Id>, Vec<Id>) {
-    let n = sm.model.bodies();
-    let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
-    let (frame, base_acceleration) = frames(sm, gravity, depth);
-    let mut s = Vec::with_capacity(n);
-    let mut v: Vec<SymMotion> = Vec::with_capacity(n);
-    let mut a: Vec<SymMotion> = Vec::with_capacity(n);
-    let mut dv = Vec::with_capacity(n);
-    let mut da = Vec::with_capacity(n);
-    let mut bodies = Subtrees::with_capacity(n);
-    for i in 0..n {
-        let joint = sm.joint(i);
-        let inertia = sm.inertia(i);
-        let g = &mut sm.g;
-        let (v_p, a_p) = match parents[i] {
-            Some(p) => (v[p], a[p]),
-            None => (
-                SymMotion::zero(g),
-                base_acceleration[i].expect("roots have one"),
-            ),
-        };
-        let pose = frame[i];
-        let local = joint.motion_subspace(g);
-        let si = act_motion(g, &pose, &local);
-        let (qd_i, qdd_i) = (joint.rate(g, qd), joint.rate(g, qdd));
-        let s_qd = si.scale(g, qd_i);
-        v.push(v_p.add(g, &s_qd));
-        let dvi = cross(g, &v_p, &si);
-        let s_qdd = si.scale(g, qdd_i);
-        let dv_qd = dvi.scale(g, qd_i);
-        let t = a_p.add(g, &s_qdd);
-        a.push(t.add(g, &dv_qd));
-        let a_x_s = cross(g, &a_p, &si);
-        let v_x_dv = cross(g, &v_p, &dvi);
-        da.push(a_x_s.add(g, &v_x_dv));
-        dv.push(dvi);
-        s.push(si);
-        bodies.push(g, &pose, &inertia, &v[i], &a[i]);
-    }
-    let Subtrees {
-        ic,
-        ic_rate,
-        momentum,
-        force,
-    } = bodies.summed(&mut sm.g, &parents);
-    // Body-level entries, then mapped to coordinates (a mimic joint's row and
-    // column go to its source's, times the multiplier).
-    let (nv, nq) = (sm.model.nv(), sm.model.nq());
-    let zero = sm.g.zero();
-    let mut dq = vec![zero; nv * nq];
-    let mut dqd = vec![zero; nv * nv];
-    let drivers: Vec<(usize, f64)> = (0..n).map(|i| sm.joint(i).driver()).collect();
-    let q_index: Vec<usize> = (0..n)
-        .map(|i| match &sm.model.joints[i].mimic {
-            Some(m) => m.idx_q,
-            None => sm.model.joints[i].idx_q,
-        })
-        .collect();
-    let g = &mut sm.g;
-    let mut put = |g: &mut Graph, row: usize, col: usize, eq: Id, eqd: Id| {
-        let ((r, ar), (c, ac)) = (drivers[row], drivers[col]);
-        let k = g.constant(ar * ac);
-        let (x, y) = (g.mul(k, eq), g.mul(k, eqd));
-        let iq = r * nq + q_index[col];
-        dq[iq] = g.add(dq[iq], x);
-        let iv = r * nv + c;
-        dqd[iv] = g.add(dqd[iv], y);
-    };
-    for j in 0..n {
-        let rho = ic[j].mul_motion(g, &s[j]);
-        let s_p = cross_force(g, &s[j], &momentum[j]);
-        let rate_s = ic_rate[j].mul_motion(g, &s[j]);
-        let beta = rate_s.sub(g, &s_p);
-        // Subtree-of-j forces for the rows of j and its ancestors.
-        let df_dq = {
-            let t1 = ic[j].mul_motion(g, &da[j]);
-            let t2 = ic_rate[j].mul_motion(g, &dv[j]);
-            let t = t1.add(g, &t2);
-            let t = dv[j].add_cross_force(g, &t, &momentum[j]);
-            s[j].add_cross_force(g, &t, &force[j])
-        };
-        let df_dqd = {
-            let two_dv = {
-                let two = g.constant(2.0);
-                dv[j].scale(g, two)
-            };
-            let t = ic[j].mul_motion(g, &two_dv);
-            let t = t.add(g, &rate_s);
-            t.add(g, &s_p)
-        };
-        let mut row = Some(j);
-        while let Some(r) = row {
-            let (eq, eqd) = (s[r].dot(g, &df_dq), s[r].dot(g, &df_dqd));
-            put(g, r, j, eq, eqd);
-            row = parents[r];
-        }
-        // Row j against its strict ancestors c.
-        let mut col = parents[j];
-        while let Some(c) = col {
-            let x = dv[c].dot(g, &beta);
-            let y = da[c].dot(g, &rho);
-            let eq = g.add(x, y);
-            let two = g.constant(2.0);
-            let x = dv[c].dot(g, &rho);
-            let x = g.mul(two, x);
-            let y = s[c].dot(g, &beta);
-            let eqd = g.add(x, y);
-            put(g, j, c, eq, eqd);
-            col = parents[c];
-        }
-    }
-    (dq, dqd)
 }
 
 /// Each body's frame in the frame of its root subtree's anchor (the body
@@ -443,21 +323,21 @@ struct Column {
     factor: f64,
 }
 
-/// [`rnea_derivatives`] on a floating base, `∂/∂q` in the tangent space of
-/// `integrate` (nv × nv, as `∂τ/∂q̇`): the recursions with one motion per
-/// velocity coordinate, as the runtime's `floating_rnea_derivatives` (whose
-/// documentation derives the two terms a multi-column joint adds), in the
-/// frame of the root body (the base frame: the free-flyer's columns are the
-/// unit twists, its parent the world at rest with acceleration `−Rᵀ g`).
-pub fn floating_rnea_derivatives(
+/// [`rnea_derivatives`] with each root subtree in the frame of the body
+/// `depth` down its trunk (the trunk's last body if it is shorter), one
+/// motion per velocity column of each joint: the free-flyer's six unit
+/// twists (with the two terms a multi-column joint adds, derived in the
+/// runtime's `floating_rnea_derivatives`), or the one motion subspace.
+fn in_trunk_frames(
     sm: &mut SymModel,
     qd: &[Id],
     qdd: &[Id],
     gravity: &Vector3<f64>,
+    depth: usize,
 ) -> (Vec<Id>, Vec<Id>) {
     let n = sm.model.bodies();
     let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
-    let (frame, base_acceleration) = frames(sm, gravity, 0);
+    let (frame, base_acceleration) = frames(sm, gravity, depth);
     let mut cols: Vec<Vec<Column>> = Vec::with_capacity(n);
     let mut v: Vec<SymMotion> = Vec::with_capacity(n);
     let mut own: Vec<SymMotion> = Vec::with_capacity(n);
