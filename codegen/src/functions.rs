@@ -646,7 +646,7 @@ fn floating_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
     let forward = forward_mode_id_derivatives(l, qd, qdd);
     l.cheaper(
         (
-            "the RSS 2018 recursions with a free-flyer root, in the base frame",
+            "the RSS 2018 recursions with a free-flyer root",
             analytic,
         ),
         (
