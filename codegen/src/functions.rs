@@ -645,10 +645,7 @@ fn floating_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
     analytic.extend(dqd);
     let forward = forward_mode_id_derivatives(l, qd, qdd);
     l.cheaper(
-        (
-            "the RSS 2018 recursions with a free-flyer root",
-            analytic,
-        ),
+        ("the RSS 2018 recursions with a free-flyer root", analytic),
         (
             "forward-mode differentiation of the unrolled RNE through `integrate`",
             forward,

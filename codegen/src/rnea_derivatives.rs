@@ -32,8 +32,9 @@ use crate::sym::{SymOps, SymTransform, symmetric};
 /// root body's subtree is expressed in the frame of one body of its trunk
 /// (the chain from the root down to the first branching): a body in the
 /// middle of a chain keeps every pose short, the root spares the poses the
-/// root joint's rotation. Every depth along the trunks is built and the one
-/// with the fewest operations kept.
+/// root joint's rotation. Every depth along the trunks is built, with each
+/// form of the diagonal ([`OwnRow`]), and the one with the fewest
+/// operations kept.
 pub fn rnea_derivatives(
     sm: &mut SymModel,
     qd: &[Id],
@@ -43,15 +44,29 @@ pub fn rnea_derivatives(
     let deepest = trunks(sm).iter().map(Vec::len).max().unwrap_or(1);
     let mut best: Option<(usize, Derivatives)> = None;
     for depth in 0..deepest.min(MAX_FRAME_DEPTH) {
-        let out = in_trunk_frames(sm, qd, qdd, gravity, depth);
-        let mut all = out.0.clone();
-        all.extend(&out.1);
-        let ops = sm.g.op_count(&all).total();
-        if best.as_ref().is_none_or(|(b, _)| ops < *b) {
-            best = Some((ops, out));
+        for own_row in [OwnRow::NonRigid, OwnRow::Whole] {
+            let out = in_trunk_frames(sm, qd, qdd, gravity, depth, own_row);
+            let mut all = out.0.clone();
+            all.extend(&out.1);
+            let ops = sm.g.op_count(&all).total();
+            if best.as_ref().is_none_or(|(b, _)| ops < *b) {
+                best = Some((ops, out));
+            }
         }
     }
     best.expect("at least depth 0").1
+}
+
+/// What a one-column joint's own row of `∂τ/∂q` pairs its `S` with: the
+/// non-rigid part of its subtree's force change, or the whole change
+/// (`+ S ×* f`). The two are equal (`S · (S ×* f) = 0`) but fold
+/// differently: the first is cheaper for the Panda's ∂ID (76 operations),
+/// the second for its ∂g (11). A multi-column joint always takes the first:
+/// its other columns turn with the move.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum OwnRow {
+    NonRigid,
+    Whole,
 }
 
 /// `(∂τ/∂q, ∂τ/∂q̇)`, row-major.
@@ -334,6 +349,7 @@ fn in_trunk_frames(
     qdd: &[Id],
     gravity: &Vector3<f64>,
     depth: usize,
+    own_row: OwnRow,
 ) -> (Vec<Id>, Vec<Id>) {
     let n = sm.model.bodies();
     let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
@@ -445,7 +461,11 @@ fn in_trunk_frames(
             while let Some(r) = row {
                 // Within j's own joint, S_i turns with the move: only the
                 // non-rigid part of the force's change remains.
-                let f = if r == b { non_rigid } else { df_dq };
+                let f = if r == b && (multi || own_row == OwnRow::NonRigid) {
+                    non_rigid
+                } else {
+                    df_dq
+                };
                 for i in cols[r].clone() {
                     let (eq, eqd) = (i.s.dot(g, &f), i.s.dot(g, &df_dqd));
                     put(g, &i, &j, eq, eqd);
