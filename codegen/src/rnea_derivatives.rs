@@ -57,12 +57,13 @@ pub fn rnea_derivatives(
     best.expect("at least depth 0").1
 }
 
-/// What a one-column joint's own row of `∂τ/∂q` pairs its `S` with: the
-/// non-rigid part of its subtree's force change, or the whole change
-/// (`+ S ×* f`). The two are equal (`S · (S ×* f) = 0`) but fold
-/// differently: the first is cheaper for the Panda's ∂ID (76 operations),
-/// the second for its ∂g (11). A multi-column joint always takes the first:
-/// its other columns turn with the move.
+/// What a one-column joint's own rows pair its `S` with: the non-rigid part
+/// of its subtree's force change for `∂τ/∂q` and the change without
+/// `S ×* h` for `∂τ/∂q̇`, or the whole changes (`+ S ×* f`, `+ S ×* h`). The
+/// two are equal (`S · (S ×* f) = 0`) but fold differently: the first is
+/// cheaper for the Panda's ∂ID (87 operations), the second for its ∂g (11)
+/// and the floating quadruped's ∂ID. A multi-column joint's `∂τ/∂q` row
+/// always takes the first: its other columns turn with the move.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum OwnRow {
     NonRigid,
@@ -441,21 +442,23 @@ fn in_trunk_frames(
                 j.dv.add_cross_force(g, &t, &momentum[b])
             };
             let df_dq = j.s.add_cross_force(g, &non_rigid, &force[b]);
-            let df_dqd = {
+            // And of q̇_j; without the `S ×* h` term (`own_dqd`) for the joint's
+            // own row, where it pairs to zero.
+            let (df_dqd, own_dqd) = {
                 let two_dv = {
                     let two = g.constant(2.0);
                     j.dv.scale(g, two)
                 };
                 let t = ic[b].mul_motion(g, &two_dv);
-                let t = t.add(g, &rate_s);
-                let mut t = t.add(g, &s_p);
+                let without_sp = t.add(g, &rate_s);
+                let mut t = without_sp.add(g, &s_p);
                 if multi {
                     // The joint's velocity product is v_λ × S v_j (see the runtime).
                     let wxs = cross(g, &own[b], &j.s);
                     let c = ic[b].mul_motion(g, &wxs);
                     t = t.add(g, &c);
                 }
-                t
+                (t, without_sp)
             };
             let mut row = Some(b);
             while let Some(r) = row {
@@ -466,8 +469,13 @@ fn in_trunk_frames(
                 } else {
                     df_dq
                 };
+                let fd = if r == b && !multi && own_row == OwnRow::NonRigid {
+                    own_dqd
+                } else {
+                    df_dqd
+                };
                 for i in cols[r].clone() {
-                    let (eq, eqd) = (i.s.dot(g, &f), i.s.dot(g, &df_dqd));
+                    let (eq, eqd) = (i.s.dot(g, &f), i.s.dot(g, &fd));
                     put(g, &i, &j, eq, eqd);
                 }
                 row = parents[r];
