@@ -519,6 +519,70 @@ fn info_counts_the_floating_base_functions() {
     assert!(!fixed.contains("nq 19"), "{fixed}");
 }
 
+/// `info --derivatives` and `--parameters` count what `generate` emits with
+/// them, and a line per function where two formulations were built names the
+/// one taken with its count, which is that function's row; a combination
+/// `generate` refuses prints nothing and fails.
+#[test]
+fn info_counts_the_derivatives_and_names_their_formulations() {
+    let total = |out: &str, f: &str| -> Option<usize> {
+        out.lines().find_map(|l| {
+            let cols: Vec<&str> = l.split_whitespace().collect();
+            (cols.first() == Some(&f) && cols.len() == 9).then(|| cols[7].parse().unwrap())
+        })
+    };
+    let (o, _) = run(&["info", "--robot", "panda", "--derivatives"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    for f in ["jacobian_dot", "tip_bias_acceleration"] {
+        assert!(total(&out, f).is_some(), "no row {f} in\n{out}");
+    }
+    for f in [
+        "gravity_derivatives",
+        "inverse_dynamics_derivatives",
+        "forward_dynamics_derivatives",
+    ] {
+        let row = total(&out, f).unwrap_or_else(|| panic!("no row {f} in\n{out}"));
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("{f}: ")))
+            .unwrap_or_else(|| panic!("no formulation line for {f} in\n{out}"));
+        let (head, other) = line
+            .split_once(" operations against ")
+            .unwrap_or_else(|| panic!("{line}"));
+        let chosen: usize = head.rsplit(' ').next().unwrap().parse().unwrap();
+        let other: usize = other.split(' ').next().unwrap().parse().unwrap();
+        assert_eq!(chosen, row, "{line}");
+        assert!(chosen <= other, "the cheaper one is taken: {line}");
+    }
+    let (o, _) = run(&["info", "--robot", "panda"]);
+    let plain = stdout(&o);
+    assert!(
+        total(&plain, "inverse_dynamics_derivatives").is_none(),
+        "{plain}"
+    );
+    assert!(
+        !plain.contains("Formulation") && !plain.contains("_derivatives: "),
+        "{plain}"
+    );
+    let (o, _) = run(&["info", "--robot", "ur5e", "--parameters"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    for f in ["regressor", "base_regressor", "inverse_dynamics_with"] {
+        assert!(total(&out, f).is_some(), "no row {f} in\n{out}");
+    }
+    let (o, _) = run(&[
+        "info",
+        "--robot",
+        "quadruped",
+        "--floating-base",
+        "--parameters",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stdout(&o).is_empty(), "{}", stdout(&o));
+    assert!(stderr(&o).contains("parameters"), "{}", stderr(&o));
+}
+
 /// `--coriolis`: `info` prints the three forms' operation counts and the
 /// cheapest, which `generate` takes by default (the awkward tree: the
 /// composite form) and records in the module's header; a named form is

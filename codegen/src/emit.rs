@@ -87,6 +87,18 @@ pub struct FnStats {
     pub statements: usize,
     /// Number of `#[inline(never)]` parts (1 when not split).
     pub parts: usize,
+    /// The formulations chosen by operation count where the generator built
+    /// two (the doc comment's `Formulation:` lines, without the prefix):
+    /// which was taken, its count and the other's.
+    pub formulations: Vec<String>,
+}
+
+/// The `Formulation:` lines of a doc comment.
+fn formulations(doc: &[String]) -> Vec<String> {
+    doc.iter()
+        .filter_map(|l| l.trim_start().strip_prefix("Formulation: "))
+        .map(str::to_string)
+        .collect()
 }
 
 /// An `f64` literal that round-trips exactly (shortest representation,
@@ -637,6 +649,7 @@ fn emit(
             ops,
             statements: stmts.len(),
             parts: 1,
+            formulations: formulations(&spec.doc),
         };
         return (vec![syn::Item::Fn(item)], stats);
     }
@@ -773,6 +786,7 @@ fn emit(
         ops,
         statements: stmts.len(),
         parts: n_chunks,
+        formulations: formulations(&spec.doc),
     };
     (parts, stats)
 }

@@ -36,6 +36,15 @@ pub struct InfoArgs {
     /// link), as `generate --floating-base` emits them.
     #[arg(long)]
     floating_base: bool,
+    /// Also count the derivatives (`generate --derivatives`): jacobian_dot,
+    /// tip_bias_acceleration and the derivatives of g, ID and FD, with the
+    /// formulation each took.
+    #[arg(long)]
+    derivatives: bool,
+    /// Also count the parametric family (`generate --parameters`): the
+    /// regressors and the `*_with(params, ..)` variants.
+    #[arg(long)]
+    parameters: bool,
 }
 
 fn limit(x: f64) -> String {
@@ -55,6 +64,26 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
         symdyn::model::Base::Fixed
     };
     let model = load_model_base(a.robot.as_deref(), a.urdf.as_deref(), a.strict, base)?;
+    // Without --tip, every leaf: `info` describes the robot, it needs no choice.
+    let tips = if a.tips.is_empty() {
+        vec!["all".to_string()]
+    } else {
+        a.tips
+    };
+    let opts = Options {
+        tips,
+        skip: a.skip,
+        coriolis: a.coriolis.into(),
+        strict: a.strict,
+        floating_base: a.floating_base,
+        derivatives: a.derivatives,
+        parameters: a.parameters,
+        ..Options::default()
+    };
+    let started = std::time::Instant::now();
+    // Generated before anything is printed: a refused option prints nothing.
+    let generated = generate(&model, &opts)?;
+    let elapsed = started.elapsed();
     // Write errors (a closed pipe: `symdyn info | head`) are returned, not panics.
     let stdout = std::io::stdout();
     let mut o = stdout.lock();
@@ -112,39 +141,30 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
             )?;
         }
     }
-    // Without --tip, every leaf: `info` describes the robot, it needs no choice.
-    let tips = if a.tips.is_empty() {
-        vec!["all".to_string()]
-    } else {
-        a.tips
-    };
-    let opts = Options {
-        tips,
-        skip: a.skip,
-        coriolis: a.coriolis.into(),
-        strict: a.strict,
-        floating_base: a.floating_base,
-        ..Options::default()
-    };
-    let started = std::time::Instant::now();
-    let generated = generate(&model, &opts)?;
     writeln!(o)?;
     writeln!(o, "tips       {}", generated.tips.join(", "))?;
     writeln!(
         o,
         "generated functions (operation counts after sharing; generated in {:.2} s, {} lines):",
-        started.elapsed().as_secs_f64(),
+        elapsed.as_secs_f64(),
         generated.source.lines().count()
     )?;
+    let w = generated
+        .functions
+        .iter()
+        .map(|f| f.name.len())
+        .max()
+        .unwrap_or(0)
+        .max(24);
     writeln!(
         o,
-        "{:<24} {:>7} {:>7} {:>5} {:>5} {:>8} {:>5} {:>8} {:>6}",
+        "{:<w$} {:>7} {:>7} {:>5} {:>5} {:>8} {:>5} {:>8} {:>6}",
         "function", "add", "mul", "div", "sqrt", "sin_cos", "neg", "total", "parts"
     )?;
     for f in &generated.functions {
         writeln!(
             o,
-            "{:<24} {:>7} {:>7} {:>5} {:>5} {:>8} {:>5} {:>8} {:>6}",
+            "{:<w$} {:>7} {:>7} {:>5} {:>5} {:>8} {:>5} {:>8} {:>6}",
             f.name,
             f.ops.add,
             f.ops.mul,
@@ -155,6 +175,12 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
             f.ops.total(),
             f.parts
         )?;
+    }
+    // Where the generator built two formulations and kept the cheaper.
+    for f in &generated.functions {
+        for line in &f.formulations {
+            writeln!(o, "{}: {line}", f.name)?;
+        }
     }
     if let Some(c) = generated.coriolis {
         writeln!(
