@@ -324,10 +324,12 @@ impl Graph {
 
     /// `id` as `x + c` with a constant `c`, if it is such a sum.
     fn offset(&self, id: Id) -> Option<(f64, Id)> {
-        match self.node(id) {
-            Node::Add(p, x) | Node::Add(x, p) if self.value(p).is_some() => {
-                Some((self.value(p).expect("checked"), x))
-            }
+        let Node::Add(a, b) = self.node(id) else {
+            return None;
+        };
+        match (self.value(a), self.value(b)) {
+            (Some(c), _) => Some((c, b)),
+            (_, Some(c)) => Some((c, a)),
             _ => None,
         }
     }

@@ -640,9 +640,7 @@ fn build_forward_dynamics_derivatives(
 /// of the unrolled RNE through `integrate`, whichever has fewer operations
 /// (noted in the function's docs).
 fn floating_id_derivatives(l: &mut Lowering, qd: &[Id], qdd: &[Id]) -> Vec<Id> {
-    let gravity = l.gravity;
-    let (mut analytic, dqd) = rnea_derivatives::rnea_derivatives(&mut l.sm, qd, qdd, &gravity);
-    analytic.extend(dqd);
+    let analytic = analytic_id_derivatives(l, qd, qdd);
     let forward = forward_mode_id_derivatives(l, qd, qdd);
     l.cheaper(
         ("the RSS 2018 recursions with a free-flyer root", analytic),

@@ -463,16 +463,12 @@ fn in_trunk_frames(
             let mut row = Some(b);
             while let Some(r) = row {
                 // Within j's own joint, S_i turns with the move: only the
-                // non-rigid part of the force's change remains.
-                let f = if r == b && (multi || own_row == OwnRow::NonRigid) {
-                    non_rigid
-                } else {
-                    df_dq
-                };
-                let fd = if r == b && !multi && own_row == OwnRow::NonRigid {
-                    own_dqd
-                } else {
-                    df_dqd
+                // non-rigid part of the force's change remains. A one-column
+                // joint may pair either form ([`OwnRow`]).
+                let (f, fd) = match (r == b, multi, own_row) {
+                    (true, true, _) => (non_rigid, df_dqd),
+                    (true, false, OwnRow::NonRigid) => (non_rigid, own_dqd),
+                    _ => (df_dq, df_dqd),
                 };
                 for i in cols[r].clone() {
                     let (eq, eqd) = (i.s.dot(g, &f), i.s.dot(g, &fd));
