@@ -131,12 +131,19 @@ impl<'m> SymJoint<'m> {
         if self.joint.kind == JointKind::FreeFlyer {
             return free_flyer_pose(g, &q[self.joint.q_range()]);
         }
+        assert!(
+            self.joint.kind.nq() == 1,
+            "the generator does not lower {} joints yet",
+            self.joint.kind.as_str()
+        );
         let axis = &self.joint.axis;
         let (x, offset) = self.position(g, q);
         let one = g.one();
         let zero = g.zero();
         match self.joint.kind {
-            JointKind::FreeFlyer => unreachable!("handled above"),
+            JointKind::FreeFlyer | JointKind::Spherical | JointKind::Planar => {
+                unreachable!("multi-coordinate joints are handled above")
+            }
             JointKind::Prismatic => {
                 let a = g.v3c(axis);
                 let b = g.constant(offset);

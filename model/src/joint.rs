@@ -39,6 +39,15 @@ pub enum JointKind {
     /// frame, linear first (`nv = 6`). Not a URDF joint type: added at the
     /// root by [`Base::Floating`](crate::model::Base::Floating).
     FreeFlyer,
+    /// A ball joint (Pinocchio's `JointModelSpherical`): `q = [qx qy qz qw]`,
+    /// the child frame's orientation as a unit quaternion (`nq = 4`); `v` the
+    /// angular velocity in the child frame (`nv = 3`). The axis is unused.
+    Spherical,
+    /// Motion in the joint frame's xy plane (Pinocchio's `JointModelPlanar`):
+    /// `q = [x y, cos θ, sin θ]` (`nq = 4`, the angle as a unit complex number),
+    /// `v = [vx vy ω]`, the linear velocity in the child frame and the rate
+    /// about z (`nv = 3`). The plane normal is the joint frame's z axis.
+    Planar,
 }
 
 impl JointKind {
@@ -54,6 +63,8 @@ impl JointKind {
             JointKind::Continuous => "continuous",
             JointKind::Prismatic => "prismatic",
             JointKind::FreeFlyer => "floating",
+            JointKind::Spherical => "spherical",
+            JointKind::Planar => "planar",
         }
     }
 
@@ -62,6 +73,7 @@ impl JointKind {
         match self {
             JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
             JointKind::FreeFlyer => 7,
+            JointKind::Spherical | JointKind::Planar => 4,
         }
     }
 
@@ -70,6 +82,19 @@ impl JointKind {
         match self {
             JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
             JointKind::FreeFlyer => 6,
+            JointKind::Spherical | JointKind::Planar => 3,
+        }
+    }
+
+    /// The neutral configuration of one joint of this kind (Pinocchio's
+    /// `neutral`): zeros, the identity quaternion `[0, 0, 0, 1]`, the angle
+    /// `(cos, sin) = (1, 0)`.
+    pub fn neutral(self) -> &'static [f64] {
+        match self {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => &[0.0],
+            JointKind::FreeFlyer => &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            JointKind::Spherical => &[0.0, 0.0, 0.0, 1.0],
+            JointKind::Planar => &[0.0, 0.0, 1.0, 0.0],
         }
     }
 }
@@ -181,15 +206,24 @@ impl Joint {
                 rotation: axis_angle(&self.axis, q_j[0]),
                 translation: Vector3::zeros(),
             },
+            JointKind::Spherical => RigidTransform {
+                rotation: quaternion_to_rotation(&[q_j[0], q_j[1], q_j[2], q_j[3]]),
+                translation: Vector3::zeros(),
+            },
+            JointKind::Planar => RigidTransform {
+                rotation: Matrix3::new(q_j[2], -q_j[3], 0.0, q_j[3], q_j[2], 0.0, 0.0, 0.0, 1.0),
+                translation: Vector3::new(q_j[0], q_j[1], 0.0),
+            },
         }
     }
 
     /// `parent body frame → body frame` in configuration `q` (the whole
     /// configuration vector; the joint reads its own coordinates).
     pub fn transform(&self, q: &[f64]) -> RigidTransform {
-        let motion = match self.kind {
-            JointKind::FreeFlyer => self.joint_motion(&q[self.q_range()]),
-            _ => self.joint_motion(&[self.position(q)]),
+        let motion = if self.kind.nq() == 1 {
+            self.joint_motion(&[self.position(q)])
+        } else {
+            self.joint_motion(&q[self.q_range()])
         };
         self.origin.compose(&motion)
     }
@@ -204,8 +238,8 @@ impl Joint {
     /// [`Joint::motion_column`].
     pub fn motion_subspace(&self) -> Motion {
         assert!(
-            self.kind != JointKind::FreeFlyer,
-            "the free-flyer has six motion columns: use Joint::motion_column"
+            self.kind.nv() == 1,
+            "a joint with several motion columns: use Joint::motion_column"
         );
         if self.kind.is_rotational() {
             Motion::new(self.axis, Vector3::zeros())
@@ -231,6 +265,19 @@ impl Joint {
                     Motion::new(e, Vector3::zeros())
                 }
             }
+            JointKind::Spherical => {
+                let mut e = Vector3::zeros();
+                e[k] = 1.0;
+                Motion::new(e, Vector3::zeros())
+            }
+            JointKind::Planar => match k {
+                2 => Motion::new(Vector3::z(), Vector3::zeros()),
+                _ => {
+                    let mut e = Vector3::zeros();
+                    e[k] = 1.0;
+                    Motion::new(Vector3::zeros(), e)
+                }
+            },
             _ => self.motion_subspace(),
         }
     }

@@ -173,15 +173,12 @@ impl Model {
     }
 
     /// The neutral configuration (Pinocchio's `neutral`): zeros, with the
-    /// identity quaternion `[0, 0, 0, 1]` for a free-flyer.
+    /// identity quaternion `[0, 0, 0, 1]` for a free-flyer or a ball joint
+    /// ([`JointKind::neutral`]).
     pub fn neutral(&self) -> Vec<f64> {
-        let mut q = vec![0.0; self.nq()];
-        for j in &self.joints {
-            if j.kind == JointKind::FreeFlyer {
-                q[j.idx_q + 6] = 1.0;
-            }
-        }
-        q
+        self.independent_joints()
+            .flat_map(|j| j.kind.neutral().iter().copied())
+            .collect()
     }
 
     /// The link called `name`.
@@ -287,6 +284,8 @@ impl Model {
                     -1.0,
                     -1.0,
                 ],
+                JointKind::Spherical => vec![-1.0; 4],
+                JointKind::Planar => vec![f64::NEG_INFINITY, f64::NEG_INFINITY, -1.0, -1.0],
                 _ => vec![j.lower],
             })
             .collect()
@@ -306,6 +305,8 @@ impl Model {
                     1.0,
                     1.0,
                 ],
+                JointKind::Spherical => vec![1.0; 4],
+                JointKind::Planar => vec![f64::INFINITY, f64::INFINITY, 1.0, 1.0],
                 _ => vec![j.upper],
             })
             .collect()
