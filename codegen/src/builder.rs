@@ -233,6 +233,18 @@ impl Builder {
     /// where the command line would say `--tip LINK`), or a setting out of
     /// range (`max_statements(0)`).
     pub fn generate_source(&self) -> Result<Generated, BuildError> {
+        self.build(|_| {})
+    }
+
+    /// The one path from settings to module: checks the settings, loads the
+    /// URDF (passing its warnings to `warn`) and generates. Both
+    /// [`generate_source`](Self::generate_source) and
+    /// [`generate`](Self::generate) go through it, so a build script gets the
+    /// same checks and wording as a caller that only wants the source.
+    fn build(
+        &self,
+        warn: impl FnMut(&symdyn_model::ModelWarning),
+    ) -> Result<Generated, BuildError> {
         if let Some(l) = self.options.lanes
             && !crate::batch::LANES.contains(&l)
         {
@@ -251,13 +263,19 @@ impl Builder {
             e.problem = builder_language(&e.problem);
             e
         })?;
+        model.warnings().iter().for_each(warn);
         generate(&model, &self.options).map_err(|mut e| {
             e.problem = builder_language(&e.problem);
             BuildError::Generate(e)
         })
     }
 
-    /// Generates and writes `<out_dir>/<module>.rs`; returns its path.
+    /// Generates and writes `<out_dir>/<module>.rs`; returns its path. The
+    /// URDF's warnings reach the user through cargo (`cargo:warning=`).
+    ///
+    /// # Errors
+    /// Those of [`generate_source`](Self::generate_source), no output
+    /// directory, or the file not written.
     pub fn generate(&self) -> Result<PathBuf, BuildError> {
         if self.rerun {
             println!("cargo:rerun-if-changed={}", self.urdf.display());
@@ -278,12 +296,7 @@ impl Builder {
                     .unwrap_or_default(),
             ),
         };
-        let model = Model::from_urdf_file_with_base(&self.urdf, self.base())?;
-        // A build script's warnings reach the user through cargo.
-        for w in model.warnings() {
-            println!("cargo:warning={w}");
-        }
-        let generated = generate(&model, &self.options)?;
+        let generated = self.build(|w| println!("cargo:warning={w}"))?;
         let path = out_dir.join(format!("{module}.rs"));
         // Write only on change so dependants are not rebuilt needlessly.
         if std::fs::read_to_string(&path).ok().as_deref() != Some(generated.source.as_str()) {

@@ -59,3 +59,39 @@ fn zero_max_statements_is_refused() {
         "{err}"
     );
 }
+
+/// `generate` (what build scripts call) checks the settings as
+/// `generate_source` does, and writes nothing when they are refused.
+#[test]
+fn zero_max_statements_is_refused_by_generate_too() {
+    let out = tempfile::tempdir().unwrap();
+    let err = Builder::new(awkward())
+        .tip("tip_left")
+        .max_statements(0)
+        .out_dir(out.path())
+        .emit_rerun_if_changed(false)
+        .generate()
+        .unwrap_err();
+    assert!(matches!(err, BuildError::InvalidSetting(..)), "{err:?}");
+    assert!(
+        err.to_string()
+            .starts_with("Builder::max_statements: must be at least 1"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_dir(out.path()).unwrap().count(), 0);
+}
+
+/// Through `generate`, errors are worded for the Builder as through
+/// `generate_source`.
+#[test]
+fn generate_words_errors_for_the_builder() {
+    let out = tempfile::tempdir().unwrap();
+    let text = Builder::new(awkward())
+        .out_dir(out.path())
+        .emit_rerun_if_changed(false)
+        .generate()
+        .unwrap_err()
+        .to_string();
+    assert!(text.contains("Builder::tip(\"LINK\")"), "{text}");
+    assert!(!text.contains("--tip"), "{text}");
+}
