@@ -4,11 +4,14 @@
 
 use symdyn_model::{LinkFrame, Model};
 
+use symdyn_algorithms::{Heap, Placements, Scalar, Transform};
+
 use crate::expr::{Graph, Id};
 use crate::joint::SymJoint;
 use crate::params::InertialParams;
+use crate::scalar::{Sym, ids};
 use crate::signature::{Arg, Sizes};
-use crate::sym::{SymOps, SymTransform};
+use crate::sym::SymTransform;
 
 /// A model lowered into an expression graph: joint variables, each body's
 /// transform relative to its parent and to the base.
@@ -44,20 +47,10 @@ impl<'m> SymModel<'m> {
         let qd = (0..nv).map(|i| g.input(Arg::Qd.id(), i)).collect();
         let qdd = (0..nv).map(|i| g.input(Arg::Qdd.id(), i)).collect();
         let tau = (0..nv).map(|i| g.input(Arg::Tau.id(), i)).collect();
-        let mut local = Vec::with_capacity(model.bodies());
-        let mut pose: Vec<SymTransform> = Vec::with_capacity(model.bodies());
-        for joint in &model.joints {
-            let t = SymJoint::new(joint).transform(&mut g, &q);
-            let base = match joint.parent {
-                Some(p) => {
-                    let parent = pose[p];
-                    g.compose(&parent, &t)
-                }
-                None => t,
-            };
-            local.push(t);
-            pose.push(base);
-        }
+        let q_sym: Vec<Sym> = q.iter().map(|&x| Sym(x)).collect();
+        let placements = g.scope(|| Placements::<Sym, Heap>::new(model, &q_sym));
+        let local = placements.local.iter().map(SymTransform::from).collect();
+        let pose = placements.pose.iter().map(SymTransform::from).collect();
         Self {
             model,
             g,
@@ -87,74 +80,36 @@ impl<'m> SymModel<'m> {
         SymJoint::new(&self.model.joints[i])
     }
 
+    /// The placements as handles, for the generic algorithms.
+    pub fn placements(&self) -> Placements<Sym, Heap> {
+        Placements {
+            local: self.local.iter().map(Transform::from).collect(),
+            pose: self.pose.iter().map(Transform::from).collect(),
+        }
+    }
+
     /// Base → `link` pose.
     pub fn link_pose(&mut self, link: &LinkFrame) -> SymTransform {
-        let offset = self.g.tc(&link.offset);
-        match link.body {
-            Some(b) => {
-                let body = self.pose[b];
-                self.g.compose(&body, &offset)
-            }
-            None => offset,
-        }
+        let x = self.placements();
+        let t = self.g.scope(|| x.link_pose(link));
+        SymTransform::from(&t)
     }
 
     /// Homogeneous base → `link` matrix, row-major 4×4.
     pub fn fk(&mut self, link: &LinkFrame) -> [[Id; 4]; 4] {
-        let t = self.link_pose(link);
-        let (zero, one) = (self.g.zero(), self.g.one());
-        std::array::from_fn(|i| {
-            if i == 3 {
-                [zero, zero, zero, one]
-            } else {
-                [t.r[i][0], t.r[i][1], t.r[i][2], t.p[i]]
-            }
-        })
+        let x = self.placements();
+        self.g.scope(|| x.fk(link)).map(ids)
     }
 
     /// Geometric Jacobian of `link` (rows vx vy vz wx wy wz, base axes, link
-    /// origin), one column per velocity coordinate: each supporting joint's
-    /// motion subspace in base axes, its linear part moved to the link origin.
+    /// origin), one column per velocity coordinate.
     pub fn jacobian(&mut self, link: &LinkFrame) -> Vec<[Id; 6]> {
-        let tip = self.link_pose(link).p;
-        let zero = self.g.zero();
-        let mut cols = vec![[zero; 6]; self.model.nv()];
-        let Some(b) = link.body else { return cols };
-        for j in self.model.path_to(b) {
-            let joint = self.joint(j);
-            if joint.is_free_flyer() {
-                // The base's columns: unit body twists, in world axes, moved to the link.
-                let pose = self.pose[j];
-                let g = &mut self.g;
-                let r = g.vsub(&tip, &pose.p);
-                for (c, s) in SymJoint::free_columns(g).iter().enumerate() {
-                    let w = g.mv(&pose.r, &s.angular);
-                    let lin = g.mv(&pose.r, &s.linear);
-                    let wxr = g.cross(&w, &r);
-                    let v = g.vadd(&lin, &wxr);
-                    cols[joint.joint.idx_v + c] = [v[0], v[1], v[2], w[0], w[1], w[2]];
-                }
-                continue;
-            }
-            let s = joint.motion_subspace(&mut self.g);
-            let pose = self.pose[j];
-            let g = &mut self.g;
-            let w = g.mv(&pose.r, &s.angular);
-            let mut v = g.mv(&pose.r, &s.linear);
-            if w.iter().any(|&x| g.value(x) != Some(0.0)) {
-                let r = g.vsub(&tip, &pose.p);
-                let wxr = g.cross(&w, &r);
-                v = g.vadd(&v, &wxr);
-            }
-            // A mimic joint's column adds to its source's, times the multiplier.
-            let (k, a) = joint.driver();
-            let a = g.constant(a);
-            let col = [v[0], v[1], v[2], w[0], w[1], w[2]];
-            for (r, &x) in col.iter().enumerate() {
-                let ax = g.mul(a, x);
-                cols[k][r] = g.add(cols[k][r], ax);
-            }
-        }
-        cols
+        let x = self.placements();
+        let model = self.model;
+        self.g.scope(|| {
+            let mut cols = vec![[Sym::zero(); 6]; model.nv()];
+            x.jacobian(model, link, &mut cols);
+            cols.into_iter().map(ids).collect()
+        })
     }
 }

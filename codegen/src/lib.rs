@@ -57,6 +57,7 @@ mod lanes;
 pub mod params;
 pub mod rnea;
 pub mod rnea_derivatives;
+pub mod scalar;
 pub mod signature;
 pub mod sincos;
 pub mod spatial;

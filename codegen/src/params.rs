@@ -12,7 +12,11 @@
 
 use crate::signature::Arg;
 
+use symdyn_algorithms::Inertia;
+use symdyn_model::Model;
+
 use crate::kinematics::SymModel;
+use crate::scalar::Sym;
 use crate::spatial::SymInertia;
 use crate::sym::SymOps;
 
@@ -32,6 +36,18 @@ pub enum InertialParams {
 pub use symdyn_model::params::{BASE_PARAM_THRESHOLD, BaseParams, model_params, param_name};
 
 impl SymModel<'_> {
+    /// The spatial inertia of body `i` as handles, for the generic
+    /// algorithms run inside [`crate::expr::Graph::scope`]; the same nodes in
+    /// the same order as [`SymModel::inertia`].
+    pub fn inertia_sym(model: &Model, params: InertialParams, i: usize) -> Inertia<Sym> {
+        match params {
+            InertialParams::Constants => Inertia::constant(&model.joints[i].inertia),
+            InertialParams::Inputs => Inertia::from_parameters(&core::array::from_fn(|k| {
+                Sym::input(Arg::Params.id(), 10 * i + k)
+            })),
+        }
+    }
+
     /// The spatial inertia of body `i` about its frame's origin.
     pub fn inertia(&mut self, i: usize) -> SymInertia {
         match self.params {

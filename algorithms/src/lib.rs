@@ -1,0 +1,56 @@
+//! # symdyn-algorithms
+//!
+//! symdyn's rigid-body algorithms, each written once over a [`Scalar`]:
+//! the numeric runtime runs them on `f64` (or `f32`), the code generator on
+//! a handle into its expression graph, which records them as the emitted
+//! code. Pinocchio's code generator works the same way, running its `rnea`
+//! on a symbolic scalar.
+//!
+//! The pipeline: a [`symdyn_model::Model`] → [`joint`] models and the
+//! [`spatial`] algebra over a scalar → the recursions ([`kinematics`],
+//! [`rnea`], [`crba`]). Per-body values live in an [`workspace::Arena`]:
+//! stack arrays for the allocation-free runtime, vectors for the generator.
+//!
+//! ```
+//! use symdyn_algorithms::{Inertia, Placements, Stack, rnea};
+//! use symdyn_model::Model;
+//!
+//! let urdf = r#"<robot name="pendulum">
+//!   <link name="base"/>
+//!   <link name="arm"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+//!     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+//!   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
+//!     <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="100" velocity="10"/></joint>
+//! </robot>"#;
+//! let model = Model::from_urdf_str(urdf, "pendulum.urdf").unwrap();
+//! let gravity = nalgebra::Vector3::new(0.0, 0.0, -9.81);
+//! // The same algorithm in double and in single precision.
+//! let q = [0.0];
+//! let x = Placements::<f64, Stack<1>>::new(&model, &q);
+//! let mut tau = [0.0];
+//! rnea::rnea::<f64, Stack<1>>(&model, &x.local, |i| Inertia::constant(&model.joints[i].inertia),
+//!     &[0.0], &[0.0], &gravity, &mut tau);
+//! // A point mass of 2 kg at 0.5 m, arm horizontal: τ = m g l about +y.
+//! assert!((tau[0] - 2.0 * 9.81 * 0.5).abs() < 1e-12);
+//! let x32 = Placements::<f32, Stack<1>>::new(&model, &[0.0f32]);
+//! let mut tau32 = [0.0f32];
+//! rnea::rnea::<f32, Stack<1>>(&model, &x32.local, |i| Inertia::constant(&model.joints[i].inertia),
+//!     &[0.0], &[0.0], &gravity, &mut tau32);
+//! assert!((tau32[0] - 9.81).abs() < 1e-5);
+//! ```
+
+pub mod algebra;
+pub mod crba;
+pub mod joint;
+pub mod kinematics;
+pub mod rnea;
+pub mod scalar;
+pub mod spatial;
+pub mod workspace;
+
+pub use algebra::Transform;
+pub use joint::{AnyJoint, JointModel, JointView};
+pub use kinematics::Placements;
+pub use scalar::Scalar;
+pub use spatial::{Force, Inertia, Motion};
+pub use workspace::{Arena, Heap, Stack};
