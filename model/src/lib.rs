@@ -41,6 +41,8 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 
 #[cfg(feature = "std")]
+mod builder;
+#[cfg(feature = "std")]
 pub mod error;
 pub mod inertia;
 #[cfg(feature = "std")]
@@ -56,6 +58,11 @@ pub mod transform;
 #[cfg(feature = "std")]
 mod urdf;
 
+#[cfg(feature = "std")]
+pub use builder::{
+    BodyId, Element, FREE_FLYER_NAME, JointSpec, Limits, LinkInertia, MimicSpec, ModelBuilder,
+    Parent, Problem, Wording,
+};
 #[cfg(feature = "std")]
 pub use error::{ModelError, ModelErrorKind, ModelWarning};
 pub use inertia::Inertia;
