@@ -550,6 +550,10 @@ impl<'w> ModelBuilder<'w> {
         link: &str,
         inertia: impl Into<LinkInertia>,
     ) -> Result<BodyId, ModelError> {
+        if let Some(p) = parent {
+            // Before the link is added: a mistyped parent leaves the builder as it was.
+            self.resolve(p, "parent", Element::Joint(&joint.name))?;
+        }
         let id = self.add_link(link, inertia)?;
         self.add_joint(parent, placement, joint, id.into())?;
         Ok(id)
@@ -910,4 +914,242 @@ fn all_finite<'a>(xs: impl IntoIterator<Item = &'a f64>) -> bool {
 
 fn is_finite(t: &RigidTransform) -> bool {
     all_finite(&t.rotation) && all_finite(&t.translation)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ARM: &str = r#"<robot name="arm">
+  <link name="base"><inertial><mass value="5"/>
+    <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="upper"><inertial><origin xyz="0 0 0.2" rpy="0.1 0.2 0.3"/><mass value="2"/>
+    <inertia ixx="0.03" ixy="0.001" ixz="0" iyy="0.02" iyz="0.002" izz="0.015"/></inertial></link>
+  <link name="slide"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="mount"><inertial><origin xyz="0 0.05 0" rpy="1.5707963267948966 0 0"/><mass value="0.5"/>
+    <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.002"/></inertial></link>
+  <link name="hand"><inertial><mass value="0.3"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0.5"/><axis xyz="0 2 0"/>
+    <limit lower="-1.5" upper="2" effort="40" velocity="3"/></joint>
+  <joint name="reach" type="prismatic"><parent link="upper"/><child link="slide"/>
+    <origin xyz="0 0 0.4"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.2" effort="100" velocity="0.5"/></joint>
+  <joint name="bolt" type="fixed"><parent link="slide"/><child link="mount"/>
+    <origin xyz="0.2 0 0" rpy="0 -0.7 0"/></joint>
+  <joint name="wrist" type="continuous"><parent link="mount"/><child link="hand"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+
+    fn inertia(mass: f64, rpy: [f64; 3], xyz: [f64; 3], m: [f64; 6]) -> LinkInertia {
+        LinkInertia {
+            mass,
+            frame: RigidTransform::from_rpy_xyz(rpy, xyz),
+            moments: Matrix3::new(m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5]),
+        }
+    }
+
+    fn origin(rpy: [f64; 3], xyz: [f64; 3]) -> RigidTransform {
+        RigidTransform::from_rpy_xyz(rpy, xyz)
+    }
+
+    /// The same arm by hand, through `add_body`, is the URDF reader's model
+    /// bit for bit (`Debug` shows every float exactly, signed zeros too).
+    #[test]
+    fn by_hand_is_the_urdf_model() {
+        let from_urdf = Model::from_urdf_str(ARM, "arm.urdf").unwrap();
+        let mut b = ModelBuilder::new("arm.urdf").with_name("arm");
+        let base = b
+            .add_link(
+                "base",
+                inertia(5.0, [0.0; 3], [0.0; 3], [0.1, 0.0, 0.0, 0.1, 0.0, 0.1]),
+            )
+            .unwrap();
+        let limits = |lower, upper, effort, velocity| Limits {
+            lower: Some(lower),
+            upper: Some(upper),
+            velocity: Some(velocity),
+            effort: Some(effort),
+        };
+        let shoulder = JointSpec {
+            limits: limits(-1.5, 2.0, 40.0, 3.0),
+            ..JointSpec::new("shoulder", JointKind::Revolute, Vector3::new(0.0, 2.0, 0.0))
+        };
+        let m = [0.03, 0.001, 0.0, 0.02, 0.002, 0.015];
+        let upper = b
+            .add_body(
+                Some(base.into()),
+                origin([0.0, 0.0, 0.5], [0.0, 0.0, 0.3]),
+                shoulder,
+                "upper",
+                inertia(2.0, [0.1, 0.2, 0.3], [0.0, 0.0, 0.2], m),
+            )
+            .unwrap();
+        let reach = JointSpec {
+            limits: limits(0.0, 0.2, 100.0, 0.5),
+            ..JointSpec::new("reach", JointKind::Prismatic, Vector3::x())
+        };
+        let m = [0.01, 0.0, 0.0, 0.01, 0.0, 0.01];
+        b.add_body(
+            Some(upper.into()),
+            origin([0.0; 3], [0.0, 0.0, 0.4]),
+            reach,
+            "slide",
+            inertia(1.0, [0.0; 3], [0.1, 0.0, 0.0], m),
+        )
+        .unwrap();
+        let m = [0.002, 0.0, 0.0, 0.001, 0.0, 0.002];
+        let rx = [std::f64::consts::FRAC_PI_2, 0.0, 0.0];
+        b.add_body(
+            Some("slide".into()),
+            origin([0.0, -0.7, 0.0], [0.2, 0.0, 0.0]),
+            JointSpec::fixed("bolt"),
+            "mount",
+            inertia(0.5, rx, [0.0, 0.05, 0.0], m),
+        )
+        .unwrap();
+        let m = [0.001, 0.0, 0.0, 0.001, 0.0, 0.001];
+        b.add_body(
+            Some("mount".into()),
+            origin([0.0; 3], [0.0, 0.0, 0.1]),
+            JointSpec::new("wrist", JointKind::Continuous, Vector3::z()),
+            "hand",
+            inertia(0.3, [0.0; 3], [0.0; 3], m),
+        )
+        .unwrap();
+        let by_hand = b.finish(Base::Fixed).unwrap();
+        assert_eq!(format!("{by_hand:?}"), format!("{from_urdf:?}"));
+        assert_eq!(by_hand, from_urdf);
+        assert_eq!((by_hand.nv(), by_hand.links.len()), (3, 5));
+        assert!(by_hand.warnings().is_empty());
+        assert_eq!(by_hand.link("mount").unwrap().body, Some(1));
+    }
+
+    #[test]
+    fn an_unknown_parent_is_named() {
+        let mut b = ModelBuilder::new("arm");
+        b.add_link("base", Inertia::zero()).unwrap();
+        let elbow = JointSpec::new("elbow", JointKind::Revolute, Vector3::z());
+        let err = b
+            .add_body(
+                Some("nowhere".into()),
+                RigidTransform::identity(),
+                elbow,
+                "fore",
+                Inertia::zero(),
+            )
+            .unwrap_err();
+        assert_eq!(err.kind, K::MissingLink, "{err}");
+        assert_eq!(
+            err.to_string(),
+            "arm: joint \"elbow\": names parent link \"nowhere\", which does not exist"
+        );
+        // An id from another builder.
+        let mut other = ModelBuilder::new("other");
+        other.add_link("a", Inertia::zero()).unwrap();
+        let foreign = other.add_link("b", Inertia::zero()).unwrap();
+        let bolt = JointSpec::fixed("bolt");
+        let err = b
+            .add_body(
+                Some(foreign.into()),
+                RigidTransform::identity(),
+                bolt,
+                "tool",
+                Inertia::zero(),
+            )
+            .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "arm: joint \"bolt\": names parent body 1, which was not added to this builder"
+        );
+        // Neither body was added.
+        assert_eq!(b.finish(Base::Fixed).unwrap().links.len(), 1);
+    }
+
+    /// A non-physical inertia is a warning naming the link (an error under
+    /// strict loading); a negative mass is an error naming the link.
+    #[test]
+    fn a_bad_inertia_is_named() {
+        let mut b = ModelBuilder::new("arm");
+        let base = b.add_link("base", Inertia::zero()).unwrap();
+        let bent = Inertia {
+            mass: 1.0,
+            com: Vector3::zeros(),
+            inertia: Matrix3::from_diagonal(&Vector3::new(-0.1, 0.2, 0.2)),
+        };
+        let elbow = JointSpec::new("elbow", JointKind::Revolute, Vector3::z());
+        b.add_body(
+            Some(base.into()),
+            RigidTransform::identity(),
+            elbow,
+            "fore",
+            bent,
+        )
+        .unwrap();
+        let model = b.finish(Base::Fixed).unwrap();
+        let err = model.refuse_warnings().unwrap_err();
+        assert_eq!(err.kind, K::InvalidInertia);
+        assert!(
+            err.to_string().starts_with(
+                "arm: link \"fore\": its inertia is not positive semi-definite (principal moments"
+            ),
+            "{err}"
+        );
+        assert!(err.to_string().ends_with("; used as given"), "{err}");
+
+        let heavy = Inertia {
+            mass: -1.0,
+            ..Inertia::zero()
+        };
+        let err = ModelBuilder::new("arm")
+            .add_link("lead", heavy)
+            .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "arm: link \"lead\": its mass is -1; mass cannot be negative"
+        );
+    }
+
+    /// Any joint kind: coordinates follow its `nq` and `nv`; kinds without an
+    /// axis get none. A floating base adds the free-flyer as joint 0.
+    #[test]
+    fn every_kind_is_numbered_by_its_sizes() {
+        let mut b = ModelBuilder::new("mixed");
+        b.add_link("base", Inertia::zero()).unwrap();
+        let kinds = [
+            JointKind::Revolute,
+            JointKind::Spherical,
+            JointKind::Planar,
+            JointKind::Prismatic,
+        ];
+        let mut parent = "base".to_string();
+        for (i, kind) in kinds.into_iter().enumerate() {
+            let name = format!("l{i}");
+            let joint = JointSpec {
+                axis: (kind.nv() == 1).then_some(Vector3::x()),
+                ..JointSpec::new(format!("j{i}"), kind, Vector3::x())
+            };
+            let one = Inertia {
+                mass: 1.0,
+                ..Inertia::zero()
+            };
+            b.add_body(
+                Some(parent.as_str().into()),
+                RigidTransform::identity(),
+                joint,
+                &name,
+                one,
+            )
+            .unwrap();
+            parent = name;
+        }
+        let model = b.finish(Base::Floating).unwrap();
+        let at: Vec<_> = model.joints.iter().map(|j| (j.idx_q, j.idx_v)).collect();
+        assert_eq!(at, [(0, 0), (7, 6), (8, 7), (12, 10), (16, 13)]);
+        assert_eq!((model.nq(), model.nv()), (17, 14));
+        assert_eq!(model.joints[2].axis, Vector3::zeros());
+        assert_eq!(model.joints[0].name, FREE_FLYER_NAME);
+    }
 }
