@@ -347,12 +347,16 @@ struct JointDecl {
     placement: RigidTransform,
 }
 
-/// Builds a [`Model`] from links and joints in any format's terms; see the
-/// [module docs](self).
+/// Builds a [`Model`] from a reader's links and joints, whatever the format:
+/// the tree and its checks, fixed joints merged with their links' inertias
+/// lumped, joints in depth-first order, coordinates, the free-flyer of a
+/// floating base, mimic joints resolved, warnings. URDF loading
+/// ([`Model::from_urdf_str`]) goes through it.
 ///
 /// Links are checked when added (names, inertia), joints when added (links,
 /// tree, mimic, placement) and when the model is finished (root, axes,
-/// limits, mimic chains, overflow). An error is final: drop the builder.
+/// limits, mimic chains, overflow). A refused link or joint is not added
+/// (nor, for an unknown parent, [`ModelBuilder::add_body`]'s link).
 pub struct ModelBuilder<'w> {
     source: String,
     name: String,
