@@ -33,7 +33,7 @@ pub fn crba<S: Scalar, A: Arena>(
             rotational: [[S::zero(); 3]; 3],
         },
     );
-    let composite = composite.as_mut();
+    let composite = &mut composite.as_mut()[..bodies];
     for (i, c) in composite.iter_mut().enumerate() {
         *c = inertia(i);
     }

@@ -107,12 +107,14 @@ pub fn generalized_momentum<S: Scalar, A: Arena>(
     qd: &[S],
     p: &mut [S],
 ) {
+    let n = model.bodies();
     let vel = velocities::<S, A>(model, local, qd);
-    let mut momentum = A::buf(model.bodies(), Force::zero());
-    for (i, (vi, h)) in vel.v.as_ref().iter().zip(momentum.as_mut()).enumerate() {
+    let mut momentum = A::buf(n, Force::zero());
+    let momentum = &mut momentum.as_mut()[..n];
+    for (i, (vi, h)) in vel.v.as_ref().iter().zip(momentum.iter_mut()).enumerate() {
         *h = inertia(i).mul_motion(vi);
     }
-    backward_pass(model, local, momentum.as_mut(), p);
+    backward_pass(model, local, momentum, p);
 }
 
 /// The backward pass: from the leaves, each joint projects the force of its

@@ -242,3 +242,15 @@ impl<S: Scalar> Transform<S> {
         }
     }
 }
+
+impl From<Motion<f64>> for symdyn_model::Motion {
+    fn from(m: Motion<f64>) -> Self {
+        symdyn_model::Motion::new(m.angular.into(), m.linear.into())
+    }
+}
+
+impl From<Force<f64>> for symdyn_model::Force {
+    fn from(f: Force<f64>) -> Self {
+        symdyn_model::Force::new(f.angular.into(), f.linear.into())
+    }
+}

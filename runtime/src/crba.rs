@@ -1,9 +1,9 @@
 //! The composite-rigid-body algorithm for the joint-space mass matrix
-//! (Featherstone, *Rigid Body Dynamics Algorithms*, §6.2), for kinematic trees.
+//! (Featherstone, *Rigid Body Dynamics Algorithms*, §6.2), for kinematic trees:
+//! `symdyn_algorithms::crba` through [`crate::floating::crba`] with `NQ = NV = N`.
 
 use crate::robot::{JointMatrix, JointVector};
-use symdyn_model::{Model, RigidTransform};
-use symdyn_model::{Motion, SpatialInertia};
+use symdyn_model::Model;
 
 /// The joint-space mass matrix `M(q)`, symmetric positive semi-definite
 /// (definite unless some joint moves no mass, see
@@ -19,29 +19,5 @@ use symdyn_model::{Motion, SpatialInertia};
 /// If `model.dof() != N`.
 pub fn crba<const N: usize>(model: &Model, q: &JointVector<N>) -> JointMatrix<N> {
     assert_eq!(model.dof(), N, "model DoF does not match N");
-    let x: [RigidTransform; N] = core::array::from_fn(|i| model.joints[i].transform(q.as_slice()));
-    let s: [Motion; N] = core::array::from_fn(|i| model.joints[i].motion_subspace());
-    // Composite inertias start as the bodies' own and grow as children are folded in.
-    let mut composite: [SpatialInertia; N] =
-        core::array::from_fn(|i| SpatialInertia::from(&model.joints[i].inertia));
-    let mut m = JointMatrix::<N>::zeros();
-    // Children follow their parents, so in reverse order every subtree is
-    // complete by the time its root is reached.
-    for i in (0..N).rev() {
-        let mut f = composite[i] * s[i];
-        m[(i, i)] = s[i].dot(&f);
-        let mut j = i;
-        while let Some(p) = model.joints[j].parent {
-            f = x[j].act_force(&f);
-            j = p;
-            let mij = s[j].dot(&f);
-            m[(i, j)] = mij;
-            m[(j, i)] = mij;
-        }
-        if let Some(p) = model.joints[i].parent {
-            let moved = x[i].act_inertia(&composite[i]);
-            composite[p] += moved;
-        }
-    }
-    m
+    crate::floating::crba::<N, N>(model, q)
 }

@@ -2,10 +2,11 @@
 //! floating-base reference (a free-flyer root, `NQ = NV + 1`) that the
 //! generated floating-base code is checked against.
 //!
-//! Everything is indexed by body, each joint reading its coordinates through
-//! `idx_q`/`idx_v` and its motion subspace column by column
-//! ([`Joint::motion_column`]), so the same loops serve a fixed base
-//! (`NQ = NV`) and a free-flyer. Conventions: see [`crate::free_flyer`];
+//! Kinematics, RNEA and CRBA are `symdyn_algorithms`' (the source the
+//! generator also lowers), run on `f64` with stack arenas. Everything is
+//! indexed by body, each joint reading its coordinates through
+//! `idx_q`/`idx_v`, so the same loops serve a fixed base (`NQ = NV`), a
+//! free-flyer and ball joints. Conventions: see [`crate::free_flyer`];
 //! gravity is in the world frame; poses and Jacobians are in the world frame
 //! (the root link's frame for a fixed base).
 //!
@@ -19,7 +20,8 @@
 use nalgebra::{Cholesky, SMatrix, SVector, Vector3};
 
 use crate::forward_dynamics::ForwardDynamicsError;
-use symdyn_model::{Force, Joint, LinkFrame, Model, Motion, RigidTransform, SpatialInertia};
+use symdyn_algorithms::{Inertia, Placements, Stack, crba as generic_crba, rnea as generic_rnea};
+use symdyn_model::{Force, LinkFrame, Model, Motion, RigidTransform, SpatialInertia};
 
 /// `NV`-vector.
 pub type VelocityVector<const NV: usize> = SVector<f64, NV>;
@@ -35,14 +37,18 @@ fn check<const NQ: usize, const NV: usize>(model: &Model) {
     );
 }
 
-/// `S v_j`: the joint's velocity from a velocity-sized vector.
-fn joint_motion<const NV: usize>(joint: &Joint, x: &VelocityVector<NV>) -> Motion {
-    joint
-        .v_range()
-        .enumerate()
-        .fold(Motion::zero(), |m, (k, i)| {
-            m + joint.motion_column(k) * x[i]
-        })
+/// The placements of every body at `q` (the generic algorithm, on the stack).
+fn placements<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> Placements<f64, Stack<NV>> {
+    check::<NQ, NV>(model);
+    Placements::new(model, q.as_slice())
+}
+
+/// The model's constant inertia of body `i`, for the generic algorithms.
+fn inertia(model: &Model, i: usize) -> Inertia<f64> {
+    Inertia::constant(&model.joints[i].inertia)
 }
 
 /// Parent → body transforms at `q`.
@@ -50,11 +56,8 @@ fn local_transforms<const NQ: usize, const NV: usize>(
     model: &Model,
     q: &SVector<f64, NQ>,
 ) -> [RigidTransform; NV] {
-    let mut x = [RigidTransform::identity(); NV];
-    for (i, joint) in model.joints.iter().enumerate() {
-        x[i] = joint.transform(q.as_slice());
-    }
-    x
+    let x = placements::<NQ, NV>(model, q);
+    core::array::from_fn(|i| x.local[i].to_rigid())
 }
 
 /// World pose of every body at `q` (entries past `model.bodies()` are identity).
@@ -62,16 +65,8 @@ pub fn body_poses<const NQ: usize, const NV: usize>(
     model: &Model,
     q: &SVector<f64, NQ>,
 ) -> [RigidTransform; NV] {
-    check::<NQ, NV>(model);
-    let local = local_transforms::<NQ, NV>(model, q);
-    let mut poses = [RigidTransform::identity(); NV];
-    for (i, joint) in model.joints.iter().enumerate() {
-        poses[i] = match joint.parent {
-            Some(p) => poses[p].compose(&local[i]),
-            None => local[i],
-        };
-    }
-    poses
+    let x = placements::<NQ, NV>(model, q);
+    core::array::from_fn(|i| x.pose[i].to_rigid())
 }
 
 /// Spatial velocity of every body, body coordinates.
@@ -80,17 +75,9 @@ pub fn body_velocities<const NQ: usize, const NV: usize>(
     q: &SVector<f64, NQ>,
     v: &VelocityVector<NV>,
 ) -> [Motion; NV] {
-    check::<NQ, NV>(model);
-    let x = local_transforms::<NQ, NV>(model, q);
-    let mut vel = [Motion::zero(); NV];
-    for (i, joint) in model.joints.iter().enumerate() {
-        let v_parent = match joint.parent {
-            Some(p) => x[i].inv_act_motion(&vel[p]),
-            None => Motion::zero(),
-        };
-        vel[i] = v_parent + joint_motion(joint, v);
-    }
-    vel
+    let x = placements::<NQ, NV>(model, q);
+    let vel = generic_rnea::velocities::<f64, Stack<NV>>(model, &x.local, v.as_slice());
+    vel.v.map(Motion::from)
 }
 
 /// World pose of `link` at `q`.
@@ -99,10 +86,7 @@ pub fn fk<const NQ: usize, const NV: usize>(
     link: &LinkFrame,
     q: &SVector<f64, NQ>,
 ) -> RigidTransform {
-    match link.body {
-        Some(b) => body_poses::<NQ, NV>(model, q)[b].compose(&link.offset),
-        None => link.offset,
-    }
+    placements::<NQ, NV>(model, q).link_pose(link).to_rigid()
 }
 
 /// Pose of `link` and its `6 × NV` geometric Jacobian (rows `vx vy vz wx wy
@@ -114,27 +98,11 @@ pub fn fk_jacobian<const NQ: usize, const NV: usize>(
     link: &LinkFrame,
     q: &SVector<f64, NQ>,
 ) -> (RigidTransform, SMatrix<f64, 6, NV>) {
-    let mut jac = SMatrix::<f64, 6, NV>::zeros();
-    let Some(b) = link.body else {
-        check::<NQ, NV>(model);
-        return (link.offset, jac);
-    };
-    let poses = body_poses::<NQ, NV>(model, q);
-    let tip = poses[b].compose(&link.offset);
-    let mut cur = Some(b);
-    while let Some(j) = cur {
-        let joint = &model.joints[j];
-        for (k, col) in joint.v_range().enumerate() {
-            let s = joint.motion_column(k);
-            let w = poses[j].rotation * s.angular;
-            let lin =
-                poses[j].rotation * s.linear + w.cross(&(tip.translation - poses[j].translation));
-            jac.fixed_view_mut::<3, 1>(0, col).copy_from(&lin);
-            jac.fixed_view_mut::<3, 1>(3, col).copy_from(&w);
-        }
-        cur = joint.parent;
-    }
-    (tip, jac)
+    let x = placements::<NQ, NV>(model, q);
+    let mut cols = [[0.0; 6]; NV];
+    x.jacobian(model, link, &mut cols);
+    let jac = SMatrix::<f64, 6, NV>::from_fn(|r, c| cols[c][r]);
+    (x.link_pose(link).to_rigid(), jac)
 }
 
 /// Inverse dynamics `τ = M(q) v̇ + C(q, v) v + g(q)` by recursive
@@ -149,35 +117,18 @@ pub fn rnea<const NQ: usize, const NV: usize>(
     v: &VelocityVector<NV>,
     a: &VelocityVector<NV>,
 ) -> VelocityVector<NV> {
-    check::<NQ, NV>(model);
-    let x = local_transforms::<NQ, NV>(model, q);
-    let world_acceleration = Motion::new(Vector3::zeros(), -gravity);
-    let mut vel = [Motion::zero(); NV];
-    let mut acc = [Motion::zero(); NV];
-    let mut f = [Force::zero(); NV];
-    for (i, joint) in model.joints.iter().enumerate() {
-        let (v_parent, a_parent) = match joint.parent {
-            Some(p) => (vel[p], acc[p]),
-            None => (Motion::zero(), world_acceleration),
-        };
-        let vj = joint_motion(joint, v);
-        vel[i] = x[i].inv_act_motion(&v_parent) + vj;
-        // S is constant in body coordinates: d/dt (S v_j) = S a_j + v × S v_j.
-        acc[i] = x[i].inv_act_motion(&a_parent) + joint_motion(joint, a) + vel[i].cross(&vj);
-        let inertia = SpatialInertia::from(&joint.inertia);
-        f[i] = inertia * acc[i] + vel[i].cross_force(&(inertia * vel[i]));
-    }
-    let mut tau = VelocityVector::<NV>::zeros();
-    for (i, joint) in model.joints.iter().enumerate().rev() {
-        for (k, col) in joint.v_range().enumerate() {
-            tau[col] = joint.motion_column(k).dot(&f[i]);
-        }
-        if let Some(p) = joint.parent {
-            let to_parent = x[i].act_force(&f[i]);
-            f[p] += to_parent;
-        }
-    }
-    tau
+    let x = placements::<NQ, NV>(model, q);
+    let mut tau = [0.0; NV];
+    generic_rnea::rnea::<f64, Stack<NV>>(
+        model,
+        &x.local,
+        |i| inertia(model, i),
+        v.as_slice(),
+        a.as_slice(),
+        gravity,
+        &mut tau,
+    );
+    VelocityVector::<NV>::from(tau)
 }
 
 /// `C(q, v) v + g(q) = RNE(q, v, 0)`.
@@ -228,26 +179,11 @@ pub fn crba<const NQ: usize, const NV: usize>(
     model: &Model,
     q: &SVector<f64, NQ>,
 ) -> VelocityMatrix<NV> {
-    check::<NQ, NV>(model);
-    let (composite, x) = composite_inertias::<NQ, NV>(model, q);
+    let x = placements::<NQ, NV>(model, q);
     let mut m = VelocityMatrix::<NV>::zeros();
-    for (i, joint) in model.joints.iter().enumerate() {
-        for (k, ci) in joint.v_range().enumerate() {
-            let mut f = composite[i] * joint.motion_column(k);
-            let mut j = i;
-            loop {
-                let joint_j = &model.joints[j];
-                for (l, cj) in joint_j.v_range().enumerate() {
-                    let mij = joint_j.motion_column(l).dot(&f);
-                    m[(cj, ci)] = mij;
-                    m[(ci, cj)] = mij;
-                }
-                let Some(p) = joint_j.parent else { break };
-                f = x[j].act_force(&f);
-                j = p;
-            }
-        }
-    }
+    // M is symmetric and written whole, so nalgebra's column-major storage
+    // holds it as the algorithm's row-major one.
+    generic_crba::crba::<f64, Stack<NV>>(model, &x.local, |i| inertia(model, i), m.as_mut_slice());
     m
 }
 
