@@ -5,6 +5,8 @@ use std::fmt;
 use symdyn_model::error::write_located;
 use symdyn_model::{ModelError, ModelErrorKind};
 
+use crate::options::Setting;
+
 /// Why the generator refused.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
@@ -22,7 +24,9 @@ pub enum GenerateErrorKind {
     /// A joint moves no mass and no inertia about its axis, so the mass
     /// matrix is singular and forward dynamics cannot be generated.
     SingularMassMatrix,
-    /// An option out of range ([`Options::lanes`](crate::Options::lanes) not 2, 4 or 8).
+    /// An option out of range ([`Options::check`](crate::Options::check):
+    /// [`Options::lanes`](crate::Options::lanes) not 2, 4 or 8,
+    /// [`Options::max_statements`](crate::Options::max_statements) 0).
     InvalidOption,
     /// Options that do not go together, or with the model (a floating base
     /// asked of a model loaded with a fixed one, and the reverse).
@@ -33,6 +37,12 @@ pub enum GenerateErrorKind {
 
 /// A generation error that names the file, the element and the problem,
 /// displayed as `FILE: ELEMENT: PROBLEM` on one line, like [`ModelError`].
+///
+/// When an option resolves the problem (name the tip, generate kinematics
+/// only) the error names it as data, in [`remedy`](Self::remedy), rather than
+/// in the words of one interface: `Display` speaks of [`Options`](crate::Options)
+/// fields, the [`Builder`](crate::Builder) of its methods, and a command line
+/// shows [`worded`](Self::worded) with its flags.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct GenerateError {
     /// The URDF the model came from (or `<string>`).
@@ -41,8 +51,22 @@ pub struct GenerateError {
     pub element: String,
     /// The category, for programs.
     pub kind: GenerateErrorKind,
-    /// The problem, for people.
+    /// The problem, for people; with a [`remedy`](Self::remedy), the words
+    /// before the option is named.
     pub problem: String,
+    /// The option that resolves the problem, when one does.
+    pub remedy: Option<Remedy>,
+}
+
+/// The option that resolves a [`GenerateError`], and the rest of the message
+/// after it: shown as `PROBLEM (OPTION)REST`, e.g. `name the tip
+/// (Options::tips), one of: tip_left, tip_right`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Remedy {
+    /// The option.
+    pub setting: Setting,
+    /// What follows its name in the message (`, one of: a, b`); often empty.
+    pub rest: String,
 }
 
 impl GenerateError {
@@ -58,24 +82,61 @@ impl GenerateError {
             element: element.into(),
             kind,
             problem: problem.into(),
+            remedy: None,
+        }
+    }
+
+    /// The error with the option that resolves it and the rest of the message.
+    pub fn with_remedy(mut self, setting: Setting, rest: impl Into<String>) -> Self {
+        self.remedy = Some(Remedy {
+            setting,
+            rest: rest.into(),
+        });
+        self
+    }
+
+    /// The error shown with `words` naming its option: a command line passes
+    /// the flag of each [`Setting`], the Builder [`Setting::builder_words`].
+    pub fn worded(&self, words: fn(Setting) -> &'static str) -> Worded<'_> {
+        Worded { error: self, words }
+    }
+}
+
+/// A [`GenerateError`] displayed with an interface's words for its option
+/// ([`GenerateError::worded`]).
+pub struct Worded<'a> {
+    error: &'a GenerateError,
+    words: fn(Setting) -> &'static str,
+}
+
+impl fmt::Display for Worded<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let e = self.error;
+        match &e.remedy {
+            None => write_located(f, &e.file, &e.element, &e.problem),
+            Some(r) => {
+                let problem = format!("{} ({}){}", e.problem, (self.words)(r.setting), r.rest);
+                write_located(f, &e.file, &e.element, &problem)
+            }
         }
     }
 }
 
 impl From<ModelError> for GenerateError {
     fn from(e: ModelError) -> Self {
-        Self {
-            file: e.file,
-            element: e.element,
-            kind: GenerateErrorKind::Model(e.kind),
-            problem: e.problem,
-        }
+        Self::new(
+            e.file,
+            e.element,
+            GenerateErrorKind::Model(e.kind),
+            e.problem,
+        )
     }
 }
 
 impl fmt::Display for GenerateError {
+    /// In the words of [`Options`](crate::Options): `(Options::tips)`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_located(f, &self.file, &self.element, &self.problem)
+        self.worded(Setting::option_words).fmt(f)
     }
 }
 

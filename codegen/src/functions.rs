@@ -510,10 +510,11 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
             "robot",
             GenerateErrorKind::SingularMassMatrix,
             format!(
-                "the mass matrix is singular: {}, so forward dynamics cannot be generated; give the links <inertial> elements or generate kinematics only (--kinematics-only)",
+                "the mass matrix is singular: {}, so forward dynamics cannot be generated; give the links <inertial> elements or generate kinematics only",
                 crate::generate::massless_phrase(model)
             ),
         )
+        .with_remedy(crate::Setting::Dynamics, "")
     })?;
     forward_dynamics::check_positive_definite(&l.sm, &m).map_err(|bad| {
         let model = l.sm.model;
@@ -529,13 +530,14 @@ fn build_forward_dynamics(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, Gene
             "robot",
             GenerateErrorKind::SingularMassMatrix,
             format!(
-                "the mass matrix is not positive definite at q = [{}] (eigenvalues from {:.3e} to {:.3e}; joints {} carry the deficient direction), so forward dynamics cannot be generated; fix the links' <inertial> elements or generate kinematics only (--kinematics-only)",
+                "the mass matrix is not positive definite at q = [{}] (eigenvalues from {:.3e} to {:.3e}; joints {} carry the deficient direction), so forward dynamics cannot be generated; fix the links' <inertial> elements or generate kinematics only",
                 q.join(", "),
                 bad.eigenvalues.0,
                 bad.eigenvalues.1,
                 names.join(", ")
             ),
         )
+        .with_remedy(crate::Setting::Dynamics, "")
     })?;
     Ok(x)
 }

@@ -24,62 +24,9 @@ pub const DEFAULT_MAX_DOF: usize = 64;
 /// Hard limit whatever [`Options::max_dof`] says: joint indices are stored in 16 bits.
 pub const HARD_MAX_DOF: usize = u16::MAX as usize;
 
-/// What to generate and how.
-#[derive(Clone, Debug)]
-pub struct Options {
-    /// Tip links; `"all"` stands for every leaf; empty means the model's single leaf.
-    pub tips: Vec<String>,
-    /// Gravity in the base frame, m/s².
-    pub gravity: [f64; 3],
-    /// Emit code that compiles under `#![no_std]`: `libm` for the square
-    /// roots and, with [`Options::fast_trig`] off, for sin/cos (with it on,
-    /// the default, the module carries its own `sincos` and needs only `core`
-    /// unless a function takes a square root).
-    pub no_std: bool,
-    /// Split emitted functions above this many statements, into parts of at
-    /// most this many and at most [`PART_STATEMENTS`](crate::emit::PART_STATEMENTS) (800).
-    pub max_statements: usize,
-    /// Refuse robots with more moving joints than this.
-    pub max_dof: usize,
-    /// Emit dynamics (M, Γ, C, g, ID, FD, energies), not only kinematics.
-    pub dynamics: bool,
-    /// Use the module's own branch-free `sincos` rather than `f64::sin_cos`.
-    pub fast_trig: bool,
-    /// Functions not to emit (and not to build). Christoffel symbols and the
-    /// Coriolis matrix grow with n³ and dominate generation and compile time
-    /// of long chains: skip them where they are not used.
-    pub skip: Vec<Function>,
-    /// How the Coriolis matrix is formed (the same matrix either way).
-    pub coriolis: CoriolisForm,
-    /// Also emit the parametric family: `regressor`, `base_regressor`,
-    /// `inverse_dynamics_with`, `mass_matrix_with`, `gravity_with`,
-    /// `forward_dynamics_with`, and the constants `BODIES`, `PARAMS`,
-    /// `BASE_PARAM_COUNT`, `BASE_PARAMS`, `BASE_MAP`. Off by default: they
-    /// add compile time that a controller with fixed parameters does not need.
-    pub parameters: bool,
-    /// Also emit derivatives: `jacobian_dot`, `tip_bias_acceleration` (per
-    /// tip), `gravity_derivatives`, `inverse_dynamics_derivatives`,
-    /// `forward_dynamics_derivatives`. Off by default. On a floating base the
-    /// derivatives with respect to `q` are taken in the tangent space (NV
-    /// columns, column `j` = `d/dε f(integrate(q, ε e_j))`, Pinocchio's
-    /// convention) and `jacobian_dot` is `d/dt J` along `q̇ = q · v`.
-    pub derivatives: bool,
-    /// Refuse a model that loaded with warnings ([`Model::warnings`]: a
-    /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
-    /// generating from the values as given.
-    pub strict: bool,
-    /// Also emit a `batch` submodule with every function over this many
-    /// configurations at once, in structure-of-arrays form (2, 4 or 8; see
-    /// [`crate::batch`]). `None` (the default) emits none.
-    pub lanes: Option<usize>,
-    /// Generate for a floating base: the model must have been loaded with
-    /// [`symdyn_model::Base::Floating`] (a free-flyer at the root link). Then
-    /// `q` is `[x y z, qx qy qz qw, joints…]` (length `NQ`), `v` the base's
-    /// spatial velocity in the base frame, linear first, then the joints'
-    /// (length `NV`); poses and Jacobians are in the world frame, gravity too.
-    /// The functions are those of [`FLOATING_BASE_FUNCTIONS`].
-    pub floating_base: bool,
-}
+// Declared, with the Builder's and the command line's view of each option,
+// in the option table of `crate::options`.
+pub use crate::options::Options;
 
 /// The functions of the table that a floating base gets (the others assume
 /// `q̇ = v`, which a quaternion breaks, or are not written for it yet).
@@ -142,27 +89,6 @@ pub struct CoriolisChoice {
     pub momentum_ops: usize,
     /// Operations of the composite form.
     pub composite_ops: usize,
-}
-
-impl Default for Options {
-    fn default() -> Self {
-        Self {
-            tips: Vec::new(),
-            gravity: [0.0, 0.0, -9.81],
-            no_std: false,
-            max_statements: EmitOptions::default().max_statements,
-            max_dof: DEFAULT_MAX_DOF,
-            dynamics: true,
-            fast_trig: true,
-            skip: Vec::new(),
-            coriolis: CoriolisForm::default(),
-            strict: false,
-            parameters: false,
-            derivatives: false,
-            lanes: None,
-            floating_base: false,
-        }
-    }
 }
 
 /// A generated module: its source and per-function statistics.
@@ -377,16 +303,12 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
             ),
         ));
     }
-    if let Some(l) = opts.lanes
-        && !crate::batch::LANES.contains(&l)
-    {
+    if let Err(e) = opts.check() {
         return Err(GenerateError::new(
             &model.source,
-            "option lanes",
+            format!("option {}", e.setting.field()),
             GenerateErrorKind::InvalidOption,
-            format!(
-                "{l} lanes: a batched module has 2, 4 or 8 lanes (8 fill an AVX-512 register, 4 an AVX2 one)"
-            ),
+            e.problem,
         ));
     }
     if !opts.gravity.iter().all(|x| x.is_finite()) {
@@ -407,7 +329,7 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
 /// or the single leaf.
 fn tips(model: &Model, opts: &Options) -> Result<Vec<symdyn_model::LinkFrame>, GenerateError> {
     if opts.tips.is_empty() {
-        return Ok(vec![model.tip(None)?.clone()]);
+        return Ok(vec![single_tip(model)?]);
     }
     let mut names: Vec<&str> = Vec::new();
     for t in &opts.tips {
@@ -425,9 +347,31 @@ fn tips(model: &Model, opts: &Options) -> Result<Vec<symdyn_model::LinkFrame>, G
         }
     }
     if v.is_empty() {
-        return Ok(vec![model.tip(None)?.clone()]);
+        return Ok(vec![single_tip(model)?]);
     }
     Ok(v)
+}
+
+/// The model's single leaf. With several, the error lists them and names the
+/// option that chooses as data (the model's own message names the command
+/// line's flag, which the Builder and the library do not have).
+fn single_tip(model: &Model) -> Result<symdyn_model::LinkFrame, GenerateError> {
+    model.tip(None).cloned().map_err(|e| {
+        if e.kind != symdyn_model::ModelErrorKind::AmbiguousTip {
+            return e.into();
+        }
+        let leaves = model.tip_candidates();
+        GenerateError::new(
+            e.file,
+            e.element,
+            GenerateErrorKind::Model(e.kind),
+            format!("the tree has {} leaf links; name the tip", leaves.len()),
+        )
+        .with_remedy(
+            crate::options::Setting::Tips,
+            format!(", one of: {}", leaves.join(", ")),
+        )
+    })
 }
 
 /// Function-name suffixes of the tips: `[a-z0-9_]`, unique.

@@ -18,6 +18,8 @@
 //!   [`signature`] and builder;
 //! - [`emit`]: expressions → Rust syntax trees; [`mod@generate`]: the whole
 //!   module (validation, the loop over the table, header, constants);
+//! - [`options`]: every option of generation declared once, from which come
+//!   [`Options`], [`Setting`], the [`Builder`]'s setters and the command line's flags;
 //! - [`Builder`]: the `build.rs` entry point; [`GenerateError`]: its errors.
 //!
 //! ```
@@ -54,6 +56,7 @@ pub mod generate;
 pub mod joint;
 pub mod kinematics;
 mod lanes;
+pub mod options;
 pub mod params;
 pub mod rnea;
 pub mod rnea_derivatives;
@@ -64,10 +67,11 @@ pub mod spatial;
 pub mod sym;
 
 pub use builder::{BuildError, Builder};
-pub use error::{GenerateError, GenerateErrorKind};
+pub use error::{GenerateError, GenerateErrorKind, Remedy};
 pub use functions::{BaseParams, Function, FunctionDef, Lowering, Needs, Scope};
 pub use generate::{
     CoriolisChoice, CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate,
     generate_with, lower, lower_with, sanitize_ident,
 };
+pub use options::{OutOfRange, Setting};
 pub use signature::{Arg, Dim};

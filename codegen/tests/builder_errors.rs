@@ -1,7 +1,10 @@
-//! Errors that come through the Builder speak the Builder's language: a
-//! build script is told to call `.tip("LINK")`, not to pass `--tip LINK`.
+//! Errors name an option in the words of the interface they came through: a
+//! build script is told to call `.tip("LINK")`, a library caller to set
+//! `Options::tips`, neither to pass `--tip LINK`. The option is data
+//! (`GenerateError::remedy`), which each interface words itself.
 
-use symdyn_codegen::{BuildError, Builder};
+use symdyn_codegen::{BuildError, Builder, Options, Setting, generate};
+use symdyn_model::Model;
 
 fn awkward() -> String {
     format!(
@@ -22,15 +25,7 @@ fn ambiguous_tip_names_the_builder_method() {
 
 #[test]
 fn massless_robot_names_kinematics_only_method() {
-    let dir = tempfile::tempdir().unwrap();
-    let urdf = dir.path().join("bare.urdf");
-    std::fs::write(
-        &urdf,
-        r#"<robot name="bare"><link name="base"/><link name="a"/>
-           <joint name="j" type="revolute"><parent link="base"/><child link="a"/>
-           <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
-    )
-    .unwrap();
+    let (_dir, urdf) = massless();
     let text = Builder::new(&urdf)
         .generate_source()
         .unwrap_err()
@@ -94,4 +89,71 @@ fn generate_words_errors_for_the_builder() {
         .to_string();
     assert!(text.contains("Builder::tip(\"LINK\")"), "{text}");
     assert!(!text.contains("--tip"), "{text}");
+}
+
+fn massless() -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("bare.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="bare"><link name="base"/><link name="a"/>
+           <joint name="j" type="revolute"><parent link="base"/><child link="a"/>
+           <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
+    )
+    .unwrap();
+    (dir, urdf)
+}
+
+/// Through the library, the same errors name the `Options` field, and any
+/// interface can word the option its own way.
+#[test]
+fn library_errors_name_the_options_field() {
+    let model = Model::from_urdf_file(awkward()).unwrap();
+    let err = generate(&model, &Options::default()).unwrap_err();
+    assert_eq!(err.remedy.as_ref().map(|r| r.setting), Some(Setting::Tips));
+    let text = err.to_string();
+    assert!(
+        text.contains("name the tip (Options::tips), one of: tip_left, tip_right"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("--tip") && !text.contains("Builder::"),
+        "{text}"
+    );
+    let flags = |s: Setting| match s {
+        Setting::Tips => "--tip LINK",
+        _ => "?",
+    };
+    let shown = err.worded(flags).to_string();
+    assert!(
+        shown.ends_with("name the tip (--tip LINK), one of: tip_left, tip_right"),
+        "{shown}"
+    );
+
+    let (_dir, urdf) = massless();
+    let model = Model::from_urdf_file(&urdf).unwrap();
+    let err = generate(&model, &Options::default()).unwrap_err();
+    assert_eq!(
+        err.remedy.as_ref().map(|r| r.setting),
+        Some(Setting::Dynamics)
+    );
+    let text = err.to_string();
+    assert!(
+        text.ends_with("generate kinematics only (Options::dynamics = false)"),
+        "{text}"
+    );
+}
+
+/// The library refuses the values that the Builder refuses, naming the option.
+#[test]
+fn library_refuses_zero_max_statements() {
+    let model = Model::from_urdf_file(awkward()).unwrap();
+    let opts = Options {
+        tips: vec!["tip_left".into()],
+        max_statements: 0,
+        ..Options::default()
+    };
+    let err = generate(&model, &opts).unwrap_err();
+    assert_eq!(err.element, "option max_statements");
+    assert!(err.problem.starts_with("must be at least 1"), "{err}");
 }

@@ -3,9 +3,10 @@
 use std::path::Path;
 
 use clap::ValueEnum;
+use symdyn::codegen::{Options, Setting};
 use symdyn::runtime::simulate::Integrator;
 
-use super::CliError;
+use super::{CliError, CoriolisArg};
 
 /// The integrator.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -112,30 +113,10 @@ pub fn check_out_file(path: &Path, option: &str) -> Result<(), CliError> {
     Ok(())
 }
 
-/// A function name of `--skip LIST`, trimmed, so that
+/// A function name of `--skip LIST` or `eval`'s function, trimmed, so that
 /// `--skip "christoffel, coriolis_matrix"` works as well as without the space.
 pub fn parse_function(s: &str) -> Result<symdyn::codegen::Function, String> {
-    s.trim().parse()
-}
-
-/// A count that must be at least 1 (`--max-statements`).
-pub fn parse_at_least_one(s: &str) -> Result<usize, String> {
-    match s.trim().parse::<usize>() {
-        Ok(0) => Err("must be at least 1".into()),
-        Ok(n) => Ok(n),
-        Err(e) => Err(format!("{e}")),
-    }
-}
-
-/// `--lanes L`: 2, 4 or 8 configurations per batched call.
-pub fn parse_lanes(s: &str) -> Result<usize, String> {
-    match s.trim().parse::<usize>() {
-        Ok(n) if symdyn::codegen::batch::LANES.contains(&n) => Ok(n),
-        Ok(n) => Err(format!(
-            "{n} lanes: a batched module has 2, 4 or 8 (8 fill an AVX-512 register, 4 an AVX2 one)"
-        )),
-        Err(e) => Err(format!("{e}")),
-    }
+    symdyn::codegen::options::parse_function(s)
 }
 
 /// Opens the CSV `path` (fields trimmed) and reads its header; errors name
@@ -185,3 +166,106 @@ pub fn write_csv_atomically(
     }
     std::fs::rename(&tmp, out).map_err(|e| format!("{}: cannot write: {e}", out.display()).into())
 }
+
+/// The command line's side of the option table (`symdyn_codegen::option_table!`):
+/// the flags of `generate` ([`GenerateOptionArgs`]) and of `info`
+/// ([`InfoOptionArgs`]), what each sets in the generator's `Options`, and
+/// [`flag_words`], an option named as its flag in the generator's errors.
+macro_rules! option_args {
+    // The table: each option with a `cli` clause is queued as
+    // `[Setting { clause }]`, the others as `[Setting]`.
+    ($(
+        $(#[doc = $doc:literal])*
+        $field:ident: $ty:ty {
+            default $default:expr;
+            setting $setting:ident $words:literal;
+            $(builder $builder:tt)?
+            $(golden $golden:tt)?
+            $(cli $cli:tt)?
+        }
+    )*) => {
+        option_args!(@next [] [] [] $([$setting $($cli)?])*);
+    };
+    // A flag of both commands, with the help of each.
+    (@next [$($g:tt)*] [$($i:tt)*] [$($w:tt)*]
+        [$setting:ident {
+            $flag:literal
+            $(#[$arg:meta])*
+            $name:ident: $cli_ty:ty => $apply:expr;
+            generate { $(#[doc = $gd:literal])* }
+            info { $(#[doc = $id:literal])* }
+        }]
+        $($rest:tt)*) => {
+        option_args!(@next
+            [$($g)* [$(#[doc = $gd])* $(#[$arg])* $name: $cli_ty => $apply]]
+            [$($i)* [$(#[doc = $id])* $(#[$arg])* $name: $cli_ty => $apply]]
+            [$($w)* [$setting $flag]]
+            $($rest)*);
+    };
+    // A flag of `generate` only.
+    (@next [$($g:tt)*] [$($i:tt)*] [$($w:tt)*]
+        [$setting:ident {
+            $flag:literal
+            $(#[$arg:meta])*
+            $name:ident: $cli_ty:ty => $apply:expr;
+            generate { $(#[doc = $gd:literal])* }
+        }]
+        $($rest:tt)*) => {
+        option_args!(@next
+            [$($g)* [$(#[doc = $gd])* $(#[$arg])* $name: $cli_ty => $apply]]
+            [$($i)*]
+            [$($w)* [$setting $flag]]
+            $($rest)*);
+    };
+    // A library-only option.
+    (@next [$($g:tt)*] [$($i:tt)*] [$($w:tt)*] [$setting:ident] $($rest:tt)*) => {
+        option_args!(@next [$($g)*] [$($i)*] [$($w)*] $($rest)*);
+    };
+    (@next
+        [$([$(#[$ga:meta])* $gn:ident: $gt:ty => $gapply:expr])*]
+        [$([$(#[$ia:meta])* $in_:ident: $it:ty => $iapply:expr])*]
+        [$([$ws:ident $wf:literal])*]) => {
+        // The options' flags of `symdyn generate`, flattened into its arguments.
+        #[derive(clap::Args, Debug)]
+        pub struct GenerateOptionArgs {
+            $($(#[$ga])* $gn: $gt,)*
+        }
+
+        impl GenerateOptionArgs {
+            /// `opts` with what the flags set.
+            pub fn apply(self, opts: &mut Options) {
+                $(set(opts, self.$gn, $gapply);)*
+            }
+        }
+
+        // The options' flags of `symdyn info`, flattened into its arguments.
+        #[derive(clap::Args, Debug)]
+        pub struct InfoOptionArgs {
+            $($(#[$ia])* $in_: $it,)*
+        }
+
+        impl InfoOptionArgs {
+            /// `opts` with what the flags set.
+            pub fn apply(self, opts: &mut Options) {
+                $(set(opts, self.$in_, $iapply);)*
+            }
+        }
+
+        /// `setting` as the command line names it: its flag (`--tip LINK`), or
+        /// the library's field for an option without one.
+        pub fn flag_words(setting: Setting) -> &'static str {
+            match setting {
+                $(Setting::$ws => $wf,)*
+                _ => setting.option_words(),
+            }
+        }
+    };
+}
+
+/// Runs `apply` on `opts` with a flag's value: the closures of the option
+/// table get their argument types from here.
+fn set<T>(opts: &mut Options, value: T, apply: impl FnOnce(&mut Options, T)) {
+    apply(opts, value);
+}
+
+symdyn::codegen::option_table!(option_args);

@@ -4,9 +4,9 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Args;
-use symdyn::codegen::{Function, Options, generate};
+use symdyn::codegen::{Options, generate};
 
-use super::{CliError, CoriolisArg, load_model_base};
+use super::{CliError, load_model_base};
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
@@ -15,36 +15,9 @@ pub struct InfoArgs {
     /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward, hobby5, quadruped.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
-    /// Tip link(s) for the kinematics counts; repeat or comma-separate, `all`
-    /// for every leaf. Default: every leaf.
-    #[arg(long = "tip", value_name = "LINK", value_delimiter = ',')]
-    tips: Vec<String>,
-    /// Refuse a URDF that loads only with warnings.
-    #[arg(long)]
-    strict: bool,
-    /// Functions not to generate, comma-separated (e.g. `christoffel,coriolis_matrix`).
-    #[arg(long, value_delimiter = ',', value_name = "FUNCTION", value_parser = super::args::parse_function)]
-    skip: Vec<Function>,
-    /// How to form the Coriolis matrix on a fixed base: from the Christoffel
-    /// symbols (O(n³) expressions), from the momentum M q̇ (O(n²)) or from the
-    /// subtrees' composite inertias (O(n·d)); by default whichever takes
-    /// fewest operations for this robot. (A floating base takes the cheaper of
-    /// the composite and the body-by-body form.)
-    #[arg(long, value_enum, default_value_t = CoriolisArg::Auto)]
-    coriolis: CoriolisArg,
-    /// Count the functions of a floating base (a free-flyer at the root
-    /// link), as `generate --floating-base` emits them.
-    #[arg(long)]
-    floating_base: bool,
-    /// Also count the derivatives (`generate --derivatives`): jacobian_dot,
-    /// tip_bias_acceleration and the derivatives of g, ID and FD, with the
-    /// formulation each took.
-    #[arg(long)]
-    derivatives: bool,
-    /// Also count the parametric family (`generate --parameters`): the
-    /// regressors and the `*_with(params, ..)` variants.
-    #[arg(long)]
-    parameters: bool,
+    // The generator's options, from the option table of `symdyn_codegen::options`.
+    #[command(flatten)]
+    options: super::args::InfoOptionArgs,
 }
 
 fn limit(x: f64) -> String {
@@ -58,31 +31,23 @@ fn limit(x: f64) -> String {
 }
 
 pub fn run(a: InfoArgs) -> Result<(), CliError> {
-    let base = if a.floating_base {
+    let mut opts = Options::default();
+    a.options.apply(&mut opts);
+    // Without --tip, every leaf: `info` describes the robot, it needs no choice.
+    if opts.tips.is_empty() {
+        opts.tips = vec!["all".to_string()];
+    }
+    let base = if opts.floating_base {
         symdyn::model::Base::Floating
     } else {
         symdyn::model::Base::Fixed
     };
-    let model = load_model_base(a.robot.as_deref(), a.urdf.as_deref(), a.strict, base)?;
-    // Without --tip, every leaf: `info` describes the robot, it needs no choice.
-    let tips = if a.tips.is_empty() {
-        vec!["all".to_string()]
-    } else {
-        a.tips
-    };
-    let opts = Options {
-        tips,
-        skip: a.skip,
-        coriolis: a.coriolis.into(),
-        strict: a.strict,
-        floating_base: a.floating_base,
-        derivatives: a.derivatives,
-        parameters: a.parameters,
-        ..Options::default()
-    };
+    let model = load_model_base(a.robot.as_deref(), a.urdf.as_deref(), opts.strict, base)?;
     let started = std::time::Instant::now();
     // Generated before anything is printed: a refused option prints nothing.
-    let generated = generate(&model, &opts)?;
+    // Errors name the options as this command's flags.
+    let generated =
+        generate(&model, &opts).map_err(|e| e.worded(super::args::flag_words).to_string())?;
     let elapsed = started.elapsed();
     // Write errors (a closed pipe: `symdyn info | head`) are returned, not panics.
     let stdout = std::io::stdout();
