@@ -476,6 +476,7 @@ macro_rules! dispatch {
         }
     };
 }
+pub(crate) use dispatch;
 
 impl<S: Scalar> JointModel<S> for AnyJoint {
     fn nq(&self) -> usize {

@@ -30,16 +30,21 @@
 //! let mut tau = [0.0];
 //! rnea::rnea::<f64, Stack<1>>(&model, &x.local, |i| Inertia::constant(&model.joints[i].inertia),
 //!     &[0.0], &[0.0], &gravity, &mut tau);
-//! // A point mass of 2 kg at 0.5 m, arm horizontal: τ = m g l about +y.
-//! assert!((tau[0] - 2.0 * 9.81 * 0.5).abs() < 1e-12);
+//! // 2 kg at 0.5 m along +x, arm horizontal: gravity's moment about +y is
+//! // +m g l, so the joint must supply τ = −m g l to hold it.
+//! assert!((tau[0] + 2.0 * 9.81 * 0.5).abs() < 1e-12);
 //! let x32 = Placements::<f32, Stack<1>>::new(&model, &[0.0f32]);
 //! let mut tau32 = [0.0f32];
 //! rnea::rnea::<f32, Stack<1>>(&model, &x32.local, |i| Inertia::constant(&model.joints[i].inertia),
 //!     &[0.0], &[0.0], &gravity, &mut tau32);
-//! assert!((tau32[0] - 9.81).abs() < 1e-5);
+//! assert!((tau32[0] + 9.81).abs() < 1e-5);
 //! ```
 
+// Index loops mirror the formulas (M_ij, I_ij); iterator rewrites would obscure them.
+#![allow(clippy::needless_range_loop)]
+
 pub mod algebra;
+pub mod configuration;
 pub mod crba;
 pub mod joint;
 pub mod kinematics;
@@ -49,6 +54,7 @@ pub mod spatial;
 pub mod workspace;
 
 pub use algebra::Transform;
+pub use configuration::ConfigurationSpace;
 pub use joint::{AnyJoint, JointModel, JointView};
 pub use kinematics::Placements;
 pub use scalar::Scalar;
