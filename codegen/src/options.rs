@@ -502,11 +502,11 @@ macro_rules! define_options {
         }
 
         impl Options {
-            /// One value of each option that changes a fixed-base module, with a
-            /// label: the options the golden test generates each robot with, one
-            /// at a time.
-            pub const EXAMPLES: &'static [(&'static str, fn(&mut Options))] = &[
-                $($(define_options!(@golden $golden),)?)*
+            /// One value of each option that changes a fixed-base module by
+            /// itself: the option, a label, and the change from the default.
+            /// The golden test generates every robot with each, one at a time.
+            pub const EXAMPLES: &'static [(Setting, &'static str, fn(&mut Options))] = &[
+                $($(define_options!(@golden $setting $golden),)?)*
             ];
         }
 
@@ -527,8 +527,8 @@ macro_rules! define_options {
     (@builder_words $options:literal { $words:literal $($rest:tt)* }) => {
         $words
     };
-    (@golden { $label:literal $example:expr }) => {
-        ($label, $example)
+    (@golden $setting:ident { $label:literal $example:expr }) => {
+        (Setting::$setting, $label, $example)
     };
     (@setter $field:ident {
         $words:literal
@@ -645,7 +645,7 @@ mod tests {
     fn examples_change_their_option() {
         let default = format!("{:?}", Options::default());
         let mut labels = Vec::new();
-        for (label, set) in Options::EXAMPLES {
+        for (_, label, set) in Options::EXAMPLES {
             let mut o = Options::default();
             set(&mut o);
             assert_ne!(format!("{o:?}"), default, "{label}");
