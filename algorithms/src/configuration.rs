@@ -155,7 +155,10 @@ fn so3_left_jacobian(phi: &Vector3<f64>) -> Matrix3<f64> {
 impl ConfigurationSpace for FreeFlyer {
     fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
         let r = quat(&q[3..7]);
-        let (rho, phi) = (Vector3::new(v[0], v[1], v[2]), Vector3::new(v[3], v[4], v[5]));
+        let (rho, phi) = (
+            Vector3::new(v[0], v[1], v[2]),
+            Vector3::new(v[3], v[4], v[5]),
+        );
         let dp = r * (so3_left_jacobian(&phi) * rho);
         for k in 0..3 {
             out[k] = q[k] + dp[k];
@@ -200,7 +203,9 @@ impl ConfigurationSpace for AnyJoint {
 }
 
 /// Each independent joint's coordinate ranges `(q, v)` and model.
-fn joints(model: &Model) -> impl Iterator<Item = (AnyJoint, core::ops::Range<usize>, core::ops::Range<usize>)> + '_ {
+fn joints(
+    model: &Model,
+) -> impl Iterator<Item = (AnyJoint, core::ops::Range<usize>, core::ops::Range<usize>)> + '_ {
     model
         .independent_joints()
         .map(|j| (AnyJoint::of(j), j.q_range(), j.v_range()))

@@ -254,3 +254,107 @@ impl From<Force<f64>> for symdyn_model::Force {
         symdyn_model::Force::new(f.angular.into(), f.linear.into())
     }
 }
+
+impl<S: Scalar> Motion<S> {
+    /// `self ×* f = (ω × n + v × f, ω × f)`, the force cross product.
+    pub fn cross_force(&self, f: &Force<S>) -> Force<S> {
+        let wn = cross(&self.angular, &f.angular);
+        let vf = cross(&self.linear, &f.linear);
+        let wf = cross(&self.angular, &f.linear);
+        Force {
+            angular: vadd(&wn, &vf),
+            linear: wf,
+        }
+    }
+}
+
+impl<S: Scalar> Force<S> {
+    /// `self · k` for a scalar `k`.
+    pub fn scale(&self, k: S) -> Force<S> {
+        Force {
+            angular: vscale(k, &self.angular),
+            linear: vscale(k, &self.linear),
+        }
+    }
+}
+
+impl<S: Scalar> Inertia<S> {
+    /// The rate of change `İ = v ×* I − I v×` of an inertia moving with
+    /// `v = (ω, u)`, in a frame fixed at this instant: a massless inertia
+    /// with first moment `ω × h + m u` and rotational part
+    /// `ω× I_o − I_o ω× − (h uᵀ + u hᵀ) + 2 (u·h) 1`. It sums over bodies like
+    /// an inertia: 9 numbers instead of a 6×6 matrix.
+    pub fn rate(&self, v: &Motion<S>) -> Inertia<S> {
+        let (w, u, h) = (&v.angular, &v.linear, &self.first_moment);
+        let wxh = cross(w, h);
+        let mu = vscale(self.mass, u);
+        let first_moment = vadd(&wxh, &mu);
+        // ω × (column j of I_o) is column j of ω× I_o.
+        let cols: [Vec3<S>; 3] = core::array::from_fn(|j| {
+            let r = &self.rotational;
+            cross(w, &[r[0][j], r[1][j], r[2][j]])
+        });
+        let uh = dot(u, h);
+        let two_uh = S::constant(2.0) * uh;
+        let rotational = symmetric(|i, j| {
+            // (ω× I_o)_ij + (ω× I_o)_ji − h_i u_j − u_i h_j.
+            let sym = cols[j][i] + cols[i][j];
+            let a = h[i] * u[j];
+            let b = u[i] * h[j];
+            let hu = a + b;
+            let e = sym - hu;
+            if i == j { e + two_uh } else { e }
+        });
+        Inertia {
+            mass: S::zero(),
+            first_moment,
+            rotational,
+        }
+    }
+}
+
+impl<S: Scalar> Transform<S> {
+    /// `self⁻¹ = (Rᵀ, −Rᵀ p)`.
+    pub fn inverse(&self) -> Transform<S> {
+        let r = core::array::from_fn(|i| core::array::from_fn(|j| self.r[j][i]));
+        let rp = mv(&r, &self.p);
+        Transform {
+            r,
+            p: vsub(&vzero(), &rp),
+        }
+    }
+
+    /// The model's constant inertia of a body moved by `self`, through its
+    /// centre of mass: `c' = R c + p`, `I' = R I_c Rᵀ + m (|c'|² 1 − c' c'ᵀ)`,
+    /// with `c` and `I_c` folded from the constants. About 40 operations
+    /// fewer than [`Transform::act_inertia`] of [`Inertia::constant`], whose
+    /// form also serves inertias given as scalars (where `c = h / m` would
+    /// divide); a massless body takes that form.
+    pub fn act_body_inertia(&self, inertia: &symdyn_model::Inertia) -> Inertia<S> {
+        let m = inertia.mass;
+        if m <= 0.0 {
+            return self.act_inertia(&Inertia::constant(inertia));
+        }
+        // As the constants Inertia::constant holds: h = m c, I_o.
+        let c = (inertia.com * m) / m;
+        let about_com = inertia.inertia_about_origin()
+            - (nalgebra::Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m;
+        let (r, p) = (&self.r, &self.p);
+        let rc = mv(r, &crate::algebra::vconst(&c));
+        let c_new = vadd(&rc, p);
+        let ri = mm(r, &crate::algebra::mconst(&about_com));
+        let first_moment = vscale(S::constant(m), &c_new);
+        let hc = dot(&first_moment, &c_new);
+        let rotational = symmetric(|i, j| {
+            let rir = dot(&ri[i], &r[j]);
+            let hicj = first_moment[i] * c_new[j];
+            let e = rir - hicj;
+            if i == j { e + hc } else { e }
+        });
+        Inertia {
+            mass: S::constant(m),
+            first_moment,
+            rotational,
+        }
+    }
+}

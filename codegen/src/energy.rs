@@ -1,41 +1,44 @@
-//! Symbolic kinetic and potential energy.
+//! Symbolic kinetic and potential energy: `symdyn_algorithms::energy` on
+//! graph handles.
 
 use nalgebra::Vector3;
+use symdyn_algorithms::{Heap, Transform, energy as generic};
 
 use crate::expr::Id;
 use crate::kinematics::SymModel;
 use crate::rnea::velocities;
-use crate::sym::SymOps;
+use crate::scalar::Sym;
+use crate::spatial::SymMotion;
 
 /// `T = ½ Σ_b v_b · (I_b v_b)`: O(n), not via M.
 pub fn kinetic_energy(sm: &mut SymModel) -> Id {
     let qd = sm.qd.clone();
-    let v = velocities(sm, &qd);
-    let mut terms = Vec::new();
-    for (i, vi) in v.iter().enumerate() {
-        let inertia = sm.inertia(i);
-        let g = &mut sm.g;
-        let momentum = inertia.mul_motion(g, vi);
-        terms.push(vi.dot(g, &momentum));
-    }
-    let g = &mut sm.g;
-    let s = g.sum(terms);
-    let half = g.constant(0.5);
-    g.mul(half, s)
+    let v: Vec<_> = velocities(sm, &qd).iter().map(motion).collect();
+    let (model, params) = (sm.model, sm.params);
+    sm.g.scope(|| {
+        generic::kinetic_energy::<Sym, Heap>(model, &v, |i| SymModel::inertia_sym(model, params, i))
+    })
+    .0
 }
 
 /// `U = −gᵀ Σ_b (m_b p_b + R_b h_b)`: the first moment of mass in base coordinates.
 pub fn potential_energy(sm: &mut SymModel, gravity: &Vector3<f64>) -> Id {
-    let mut moment = sm.g.v3zero();
-    for i in 0..sm.model.bodies() {
-        let inertia = sm.inertia(i);
-        let pose = sm.pose[i];
-        let g = &mut sm.g;
-        let mp = g.vscale(inertia.mass, &pose.p);
-        let rh = g.mv(&pose.r, &inertia.first_moment);
-        let t = g.vadd(&mp, &rh);
-        moment = g.vadd(&moment, &t);
+    let pose: Vec<Transform<Sym>> = sm.pose.iter().map(Transform::from).collect();
+    let (model, params) = (sm.model, sm.params);
+    sm.g.scope(|| {
+        generic::potential_energy(
+            model,
+            &pose,
+            |i| SymModel::inertia_sym(model, params, i),
+            gravity,
+        )
+    })
+    .0
+}
+
+fn motion(m: &SymMotion) -> symdyn_algorithms::Motion<Sym> {
+    symdyn_algorithms::Motion {
+        angular: m.angular.map(Sym),
+        linear: m.linear.map(Sym),
     }
-    let minus_g = sm.g.v3c(&(-gravity));
-    sm.g.dot(&minus_g, &moment)
 }

@@ -1,97 +1,39 @@
-//! Symbolic forward dynamics: `q̈ = M⁻¹ (τ − b)` with an unrolled sparse
-//! `Lᵀ D L` factorisation of `M` (Featherstone, RBDA §6.5). Ordering the
-//! factorisation from the leaves causes no fill-in on a tree: only entries
-//! between a body and its ancestors are touched.
+//! Symbolic forward dynamics: `q̈ = M⁻¹ (τ − b)` with the unrolled sparse
+//! `Lᵀ D L` factorisation of `M` of `symdyn_algorithms::forward_dynamics`,
+//! and the generation-time check that `M` is positive definite.
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use symdyn_model::Model;
 
+use symdyn_algorithms::{Heap, Scalar, forward_dynamics as generic};
+
 use crate::expr::Id;
 use crate::kinematics::SymModel;
+use crate::scalar::Sym;
 
 /// The parent of each velocity coordinate in the tree of coordinates
-/// (Featherstone's `λ`, expanded to multi-DoF joints): the joint's previous
-/// coordinate, else the last coordinate of the nearest ancestor joint that has one.
-///
-/// Mimic joints couple coordinates across branches, so `M` loses the tree's
-/// sparsity: then every coordinate's parent is the previous one, and the
-/// factorisation is the dense one.
+/// ([`symdyn_algorithms::forward_dynamics::dof_parents`]).
 pub fn dof_parents(model: &Model) -> Vec<Option<usize>> {
-    if model.mimic_joints().next().is_some() {
-        return (0..model.nv()).map(|k| k.checked_sub(1)).collect();
-    }
     let mut parent = vec![None; model.nv()];
-    for joint in &model.joints {
-        let mut above = joint.parent;
-        let mut inherited = None;
-        while let Some(p) = above {
-            if let Some(last) = model.joints[p].v_range().last() {
-                inherited = Some(last);
-                break;
-            }
-            above = model.joints[p].parent;
-        }
-        for (k, idx) in joint.v_range().enumerate() {
-            parent[idx] = if k == 0 { inherited } else { Some(idx - 1) };
-        }
-    }
+    generic::dof_parents(model, &mut parent);
     parent
 }
 
-/// Solves `M x = rhs` symbolically (`m` from [`crate::crba::mass_matrix`]).
+/// Solves `M x = rhs` symbolically (`m` from [`crate::crba::mass_matrix`]):
+/// [`symdyn_algorithms::forward_dynamics::solve_mass_matrix`] on graph handles.
 ///
 /// `Err(k)` when the pivot of coordinate `k` is the constant zero: `M` is
 /// singular for every `q` (a joint that moves no mass and no inertia).
 pub fn solve_mass_matrix(sm: &mut SymModel, m: &[Vec<Id>], rhs: &[Id]) -> Result<Vec<Id>, usize> {
-    let n = sm.model.nv();
     let parent = dof_parents(sm.model);
-    let g = &mut sm.g;
-    let mut h: Vec<Vec<Id>> = m.to_vec();
-    let one = g.one();
-    let mut inv_d = vec![one; n];
-    // Factorise: H_kk becomes D_k, H_ki (i an ancestor of k) becomes L_ki.
-    for k in (0..n).rev() {
-        if g.value(h[k][k]) == Some(0.0) {
-            return Err(k);
-        }
-        inv_d[k] = g.div(one, h[k][k]);
-        let mut i = parent[k];
-        while let Some(ii) = i {
-            let a = g.mul(h[k][ii], inv_d[k]);
-            let mut j = Some(ii);
-            while let Some(jj) = j {
-                let t = g.mul(a, h[k][jj]);
-                let e = g.sub(h[ii][jj], t);
-                h[ii][jj] = e;
-                h[jj][ii] = e;
-                j = parent[jj];
-            }
-            h[k][ii] = a;
-            i = parent[ii];
-        }
-    }
-    // Solve Lᵀ y = rhs, then D, then L x = y.
-    let mut x = rhs.to_vec();
-    for i in (0..n).rev() {
-        let mut j = parent[i];
-        while let Some(jj) = j {
-            let t = g.mul(h[i][jj], x[i]);
-            x[jj] = g.sub(x[jj], t);
-            j = parent[jj];
-        }
-    }
-    for i in 0..n {
-        x[i] = g.mul(x[i], inv_d[i]);
-    }
-    for i in 0..n {
-        let mut j = parent[i];
-        while let Some(jj) = j {
-            let t = g.mul(h[i][jj], x[jj]);
-            x[i] = g.sub(x[i], t);
-            j = parent[jj];
-        }
-    }
-    Ok(x)
+    let mut h: Vec<Sym> = m.iter().flatten().map(|&x| Sym(x)).collect();
+    let mut x: Vec<Sym> = rhs.iter().map(|&x| Sym(x)).collect();
+    sm.g.scope(|| {
+        generic::solve_mass_matrix::<Sym, Heap>(&parent, &mut h, &mut x, |_, d| {
+            d.is_structural_zero()
+        })
+    })?;
+    Ok(x.into_iter().map(|s| s.0).collect())
 }
 
 /// Why the mass matrix cannot be inverted at a sampled configuration.

@@ -3,10 +3,8 @@
 
 use nalgebra::Vector3;
 
-use crate::kinematics::body_poses;
 use crate::robot::JointVector;
 use symdyn_model::Model;
-use symdyn_model::{Motion, SpatialInertia};
 
 /// Kinetic energy `T = ½ Σ_b v_bᵀ I_b v_b`, summed over the bodies' spatial
 /// velocities (one forward pass, `O(N)`); equals `½ q̇ᵀ M q̇`.
@@ -19,18 +17,7 @@ pub fn kinetic_energy<const N: usize>(
     qd: &JointVector<N>,
 ) -> f64 {
     assert_eq!(model.dof(), N, "model DoF does not match N");
-    let mut v = [Motion::zero(); N];
-    let mut energy = 0.0;
-    for i in 0..N {
-        let joint = &model.joints[i];
-        let v_parent = match joint.parent {
-            Some(p) => joint.transform(q.as_slice()).inv_act_motion(&v[p]),
-            None => Motion::zero(),
-        };
-        v[i] = v_parent + joint.motion_subspace() * qd[i];
-        energy += SpatialInertia::from(&joint.inertia).kinetic_energy(&v[i]);
-    }
-    energy
+    crate::floating::kinetic_energy::<N, N>(model, q, qd)
 }
 
 /// Potential energy `U(q) = −Σ_b m_b gᵀ c_b`, with `c_b` body `b`'s centre of
@@ -46,14 +33,5 @@ pub fn potential_energy<const N: usize>(
     q: &JointVector<N>,
 ) -> f64 {
     assert_eq!(model.dof(), N, "model DoF does not match N");
-    let poses = body_poses(model, q);
-    model
-        .joints
-        .iter()
-        .zip(poses.iter())
-        .map(|(joint, pose)| {
-            let i = &joint.inertia;
-            -i.mass * gravity.dot(&pose.transform_point(&i.com))
-        })
-        .sum()
+    crate::floating::potential_energy::<N, N>(model, gravity, q)
 }

@@ -17,10 +17,13 @@
 //! Every function panics if `model.nq() != NQ` or `model.nv() != NV`, or if
 //! the model has mimic joints (generated code handles those).
 
-use nalgebra::{Cholesky, SMatrix, SVector, Vector3};
+use nalgebra::{SMatrix, SVector, Vector3};
 
 use crate::forward_dynamics::ForwardDynamicsError;
-use symdyn_algorithms::{Inertia, Placements, Stack, crba as generic_crba, rnea as generic_rnea};
+use symdyn_algorithms::{
+    Inertia, Placements, Stack, crba as generic_crba, energy as generic_energy,
+    rnea as generic_rnea,
+};
 use symdyn_model::{Force, LinkFrame, Model, Motion, RigidTransform, SpatialInertia};
 
 /// `NV`-vector.
@@ -199,28 +202,7 @@ pub fn forward_dynamics<const NQ: usize, const NV: usize>(
 ) -> Result<VelocityVector<NV>, ForwardDynamicsError> {
     let m = crba::<NQ, NV>(model, q);
     let rhs = tau - nonlinear_effects(model, gravity, q, v);
-    let max_diag = (0..NV).fold(0.0f64, |a, k| a.max(m[(k, k)]));
-    let tolerance = NV as f64 * f64::EPSILON * max_diag;
-    match Cholesky::new(m) {
-        Some(c) => {
-            let l = c.l_dirty();
-            // A pivot at or below the tolerance, or NaN, is singular.
-            let singular = |p: f64| p <= tolerance || p.is_nan();
-            if let Some(joint) = (0..NV).find(|&k| singular(l[(k, k)] * l[(k, k)])) {
-                return Err(ForwardDynamicsError::SingularMassMatrix {
-                    joint,
-                    pivot: l[(joint, joint)] * l[(joint, joint)],
-                    tolerance,
-                });
-            }
-            Ok(c.solve(&rhs))
-        }
-        None => Err(ForwardDynamicsError::SingularMassMatrix {
-            joint: 0,
-            pivot: f64::NAN,
-            tolerance,
-        }),
-    }
+    crate::forward_dynamics::solve_definite(&m, &rhs)
 }
 
 /// Kinetic energy `½ Σ_b v_bᵀ I_b v_b` from the bodies' velocities (equals `½ vᵀ M v`).
@@ -229,13 +211,9 @@ pub fn kinetic_energy<const NQ: usize, const NV: usize>(
     q: &SVector<f64, NQ>,
     v: &VelocityVector<NV>,
 ) -> f64 {
-    let vel = body_velocities::<NQ, NV>(model, q, v);
-    model
-        .joints
-        .iter()
-        .zip(vel.iter())
-        .map(|(j, vb)| SpatialInertia::from(&j.inertia).kinetic_energy(vb))
-        .sum()
+    let x = placements::<NQ, NV>(model, q);
+    let vel = generic_rnea::velocities::<f64, Stack<NV>>(model, &x.local, v.as_slice());
+    generic_energy::kinetic_energy::<f64, Stack<NV>>(model, &vel.v, |i| inertia(model, i))
 }
 
 /// Potential energy `−Σ_b m_b gᵀ c_b`, `c_b` in the world frame.
@@ -244,13 +222,8 @@ pub fn potential_energy<const NQ: usize, const NV: usize>(
     gravity: &Vector3<f64>,
     q: &SVector<f64, NQ>,
 ) -> f64 {
-    let poses = body_poses::<NQ, NV>(model, q);
-    model
-        .joints
-        .iter()
-        .zip(poses.iter())
-        .map(|(j, pose)| -j.inertia.mass * gravity.dot(&pose.transform_point(&j.inertia.com)))
-        .sum()
+    let x = placements::<NQ, NV>(model, q);
+    generic_energy::potential_energy(model, &x.pose, |i| inertia(model, i), gravity)
 }
 
 /// The centre of mass of the moving bodies in the world frame (the origin

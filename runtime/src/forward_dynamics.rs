@@ -119,7 +119,7 @@ pub(crate) fn solve_locking<const N: usize>(
 }
 
 /// `M⁻¹ b` by nalgebra's (stack-allocated) Cholesky, or the first vanishing pivot.
-fn solve_definite<const N: usize>(
+pub(crate) fn solve_definite<const N: usize>(
     m: &JointMatrix<N>,
     b: &JointVector<N>,
 ) -> Result<JointVector<N>, ForwardDynamicsError> {

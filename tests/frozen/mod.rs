@@ -242,3 +242,114 @@ pub fn crba<const NQ: usize, const NV: usize>(
     }
     m
 }
+/// Kinetic energy `½ Σ_b v_bᵀ I_b v_b` from the bodies' velocities (equals `½ vᵀ M v`).
+pub fn kinetic_energy<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> f64 {
+    let vel = body_velocities::<NQ, NV>(model, q, v);
+    model
+        .joints
+        .iter()
+        .zip(vel.iter())
+        .map(|(j, vb)| SpatialInertia::from(&j.inertia).kinetic_energy(vb))
+        .sum()
+}
+
+/// Potential energy `−Σ_b m_b gᵀ c_b`, `c_b` in the world frame.
+pub fn potential_energy<const NQ: usize, const NV: usize>(
+    model: &Model,
+    gravity: &Vector3<f64>,
+    q: &SVector<f64, NQ>,
+) -> f64 {
+    let poses = body_poses::<NQ, NV>(model, q);
+    model
+        .joints
+        .iter()
+        .zip(poses.iter())
+        .map(|(j, pose)| -j.inertia.mass * gravity.dot(&pose.transform_point(&j.inertia.com)))
+        .sum()
+}
+
+/// The centre of mass of the moving bodies in the world frame (the origin
+/// for a massless model).
+pub fn center_of_mass<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> Vector3<f64> {
+    let poses = body_poses::<NQ, NV>(model, q);
+    let (mut m, mut mc) = (0.0, Vector3::zeros());
+    for (j, pose) in model.joints.iter().zip(poses.iter()) {
+        m += j.inertia.mass;
+        mc += pose.transform_point(&j.inertia.com) * j.inertia.mass;
+    }
+    if m > 0.0 { mc / m } else { Vector3::zeros() }
+}
+
+/// The centroidal momentum `h_G = [linear; angular about the CoM]`, world
+/// axes (Pinocchio's `computeCentroidalMomentum`, linear first), summed body
+/// by body: `Σ_b ᴳX*_b I_b v_b`.
+pub fn centroidal_momentum<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> SVector<f64, 6> {
+    let poses = body_poses::<NQ, NV>(model, q);
+    let vel = body_velocities::<NQ, NV>(model, q, v);
+    let com = center_of_mass::<NQ, NV>(model, q);
+    let mut h = Force::zero();
+    for (i, joint) in model.joints.iter().enumerate() {
+        let hb = SpatialInertia::from(&joint.inertia) * vel[i];
+        // Body frame → a frame at the CoM with world axes.
+        let to_g = RigidTransform {
+            rotation: poses[i].rotation,
+            translation: poses[i].translation - com,
+        };
+        h += to_g.act_force(&hb);
+    }
+    SVector::<f64, 6>::from([
+        h.linear.x,
+        h.linear.y,
+        h.linear.z,
+        h.angular.x,
+        h.angular.y,
+        h.angular.z,
+    ])
+}
+
+/// The centroidal momentum matrix `A_G(q)` (Orin & Goswami), `6 × NV`, with
+/// `h_G = A_G v` in the layout of [`centroidal_momentum`]: column block of
+/// joint `j` is `ᴳX*_j I^c_j S_j`, the momentum of its subtree's composite
+/// inertia moved to the CoM, one CRBA-like pass.
+pub fn centroidal_momentum_matrix<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+) -> SMatrix<f64, 6, NV> {
+    check::<NQ, NV>(model);
+    let poses = body_poses::<NQ, NV>(model, q);
+    let com = center_of_mass::<NQ, NV>(model, q);
+    let (composite, _) = composite_inertias::<NQ, NV>(model, q);
+    let mut a = SMatrix::<f64, 6, NV>::zeros();
+    for (j, joint) in model.joints.iter().enumerate() {
+        let to_g = RigidTransform {
+            rotation: poses[j].rotation,
+            translation: poses[j].translation - com,
+        };
+        for (k, col) in joint.v_range().enumerate() {
+            let h = to_g.act_force(&(composite[j] * joint.motion_column(k)));
+            let c = [
+                h.linear.x,
+                h.linear.y,
+                h.linear.z,
+                h.angular.x,
+                h.angular.y,
+                h.angular.z,
+            ];
+            for (r, x) in c.into_iter().enumerate() {
+                a[(r, col)] = x;
+            }
+        }
+    }
+    a
+}
