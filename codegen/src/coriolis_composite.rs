@@ -19,22 +19,20 @@
 //! the Christoffel and momentum forms.
 
 use nalgebra::Vector3;
+use symdyn_algorithms::rnea_derivatives::{Subtrees, frames};
+use symdyn_algorithms::{Force, Heap, JointModel, JointView, Motion, Scalar, Transform};
 
-use crate::expr::{Graph, Id};
+use crate::expr::Id;
 use crate::kinematics::SymModel;
-use crate::rnea_derivatives::{
-    MAX_FRAME_DEPTH, Subtrees, act_motion, cross, cross_force, frames, trunks,
-};
-use crate::spatial::{SymForce, SymMotion};
-use crate::sym::SymOps;
+use crate::rnea_derivatives::{body_inertia, depths};
+use crate::scalar::Sym;
 
 /// `C(q, q̇)` (or `C(q, v)` on a floating base), row-major `nv × nv`: each
 /// root subtree in the frame of a body of its trunk, the depth with the
 /// fewest operations kept (see [`crate::rnea_derivatives::rnea_derivatives`]).
 pub fn coriolis_matrix(sm: &mut SymModel) -> Vec<Id> {
-    let deepest = trunks(sm).iter().map(Vec::len).max().unwrap_or(1);
     let mut best: Option<(usize, Vec<Id>)> = None;
-    for depth in 0..deepest.min(MAX_FRAME_DEPTH) {
+    for depth in depths(sm.model) {
         let c = in_trunk_frames(sm, depth);
         let ops = sm.g.op_count(&c).total();
         if best.as_ref().is_none_or(|(b, _)| ops < *b) {
@@ -49,110 +47,103 @@ pub fn coriolis_matrix(sm: &mut SymModel) -> Vec<Id> {
 /// joint's multiplier).
 #[derive(Clone, Copy)]
 struct Column {
-    s: SymMotion,
-    s_rate: SymMotion,
+    s: Motion<Sym>,
+    s_rate: Motion<Sym>,
     coordinate: usize,
     factor: f64,
 }
 
 fn in_trunk_frames(sm: &mut SymModel, depth: usize) -> Vec<Id> {
-    let n = sm.model.bodies();
-    let nv = sm.model.nv();
-    let parents: Vec<Option<usize>> = (0..n).map(|i| sm.model.joints[i].parent).collect();
-    // Gravity plays no part in C; the base accelerations `frames` returns are unused.
-    let (frame, _) = frames(sm, &Vector3::zeros(), depth);
-    let qd = sm.qd.clone();
-    let mut cols: Vec<Vec<Column>> = Vec::with_capacity(n);
-    let mut v: Vec<SymMotion> = Vec::with_capacity(n);
-    let mut bodies = Subtrees::with_capacity(n);
-    for i in 0..n {
-        let joint = sm.joint(i);
-        let inertia = sm.inertia(i);
-        let g = &mut sm.g;
-        let v_p = match parents[i] {
-            Some(p) => v[p],
-            None => SymMotion::zero(g),
+    let (model, params) = (sm.model, sm.params);
+    let (n, nv) = (model.bodies(), model.nv());
+    let parents: Vec<Option<usize>> = (0..n).map(|i| model.joints[i].parent).collect();
+    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let qd: Vec<Sym> = sm.qd.iter().map(|&x| Sym(x)).collect();
+    sm.g.scope(|| {
+        // Gravity plays no part in C; the base accelerations are unused.
+        let (frame, _) = frames::<Sym, Heap>(model, &local, &Vector3::zeros(), depth);
+        let mut cols: Vec<Vec<Column>> = Vec::with_capacity(n);
+        let mut v: Vec<Motion<Sym>> = Vec::with_capacity(n);
+        let mut bodies = Subtrees::<Sym, Heap>::new(n);
+        for i in 0..n {
+            let joint = JointView::new(&model.joints[i]);
+            let inertia = body_inertia(model, params, i);
+            let v_p = match parents[i] {
+                Some(p) => v[p],
+                None => Motion::zero(),
+            };
+            let pose = frame[i];
+            let local: Vec<_> = (0..joint.columns())
+                .map(|c| (joint.model.column(c), joint.driver(c)))
+                .collect();
+            let mut vi = v_p;
+            let mut s_cols = Vec::with_capacity(local.len());
+            for (m, (coordinate, factor)) in local {
+                let s = pose.act_motion(&m);
+                let rate = Sym::constant(factor) * qd[coordinate];
+                let s_v = s.scale(rate);
+                vi = vi.add(&s_v);
+                s_cols.push((s, coordinate, factor));
+            }
+            let body_cols = s_cols
+                .into_iter()
+                .map(|(s, coordinate, factor)| Column {
+                    s,
+                    s_rate: vi.cross(&s),
+                    coordinate,
+                    factor,
+                })
+                .collect();
+            v.push(vi);
+            cols.push(body_cols);
+            // No accelerations: the subtree forces are not used (dead code).
+            bodies.set(i, &pose, &inertia, &v[i], &Motion::zero());
+        }
+        bodies.sum(model);
+        let Subtrees {
+            inertia: ic,
+            rate: ic_rate,
+            momentum,
+            ..
+        } = bodies;
+        let mut c = vec![Sym::zero(); nv * nv];
+        let mut put = |row: &Column, col: &Column, e: Sym| {
+            let x = Sym::constant(row.factor * col.factor) * e;
+            let i = row.coordinate * nv + col.coordinate;
+            c[i] = c[i] + x;
         };
-        let pose = frame[i];
-        let local = joint.columns(g);
-        let mut vi = v_p;
-        let mut s_cols = Vec::with_capacity(local.len());
-        for (m, coordinate, factor) in local {
-            let s = act_motion(g, &pose, &m);
-            let k = g.constant(factor);
-            let rate = g.mul(k, qd[coordinate]);
-            let s_v = s.scale(g, rate);
-            vi = vi.add(g, &s_v);
-            s_cols.push((s, coordinate, factor));
-        }
-        let body_cols = s_cols
-            .into_iter()
-            .map(|(s, coordinate, factor)| Column {
-                s,
-                s_rate: cross(g, &vi, &s),
-                coordinate,
-                factor,
-            })
-            .collect();
-        v.push(vi);
-        cols.push(body_cols);
-        // No accelerations: the subtree forces are not used (dead code).
-        let at_rest = SymMotion::zero(g);
-        bodies.push(g, &pose, &inertia, &v[i], &at_rest);
-    }
-    let Subtrees {
-        ic,
-        ic_rate,
-        momentum,
-        ..
-    } = bodies.summed(&mut sm.g, &parents);
-    let g = &mut sm.g;
-    let zero = g.zero();
-    let mut c = vec![zero; nv * nv];
-    let mut put = |g: &mut Graph, row: &Column, col: &Column, e: Id| {
-        let k = g.constant(row.factor * col.factor);
-        let x = g.mul(k, e);
-        let i = row.coordinate * nv + col.coordinate;
-        c[i] = g.add(c[i], x);
-    };
-    let half = g.constant(0.5);
-    let halve = |g: &mut Graph, f: &SymForce| SymForce {
-        angular: g.vscale(half, &f.angular),
-        linear: g.vscale(half, &f.linear),
-    };
-    for b in 0..n {
-        for k in cols[b].clone() {
-            let rho = ic[b].mul_motion(g, &k.s);
-            let rate_s = ic_rate[b].mul_motion(g, &k.s);
-            let s_h = cross_force(g, &k.s, &momentum[b]);
-            let sum = rate_s.add(g, &s_h);
-            let b_s = halve(g, &sum);
-            let diff = rate_s.sub(g, &s_h);
-            let bt_s = halve(g, &diff);
-            let i_sdot = ic[b].mul_motion(g, &k.s_rate);
-            let f = i_sdot.add(g, &b_s);
-            // Rows of this joint's and its ancestors' columns: C_ik = S_i · F_k.
-            let mut row = Some(b);
-            while let Some(r) = row {
-                for i in cols[r].clone() {
-                    let e = i.s.dot(g, &f);
-                    put(g, &i, &k, e);
+        let half = Sym::constant(0.5);
+        for b in 0..n {
+            for k in cols[b].clone() {
+                let rho = ic[b].mul_motion(&k.s);
+                let rate_s = ic_rate[b].mul_motion(&k.s);
+                let s_h = k.s.cross_force(&momentum[b]);
+                let b_s = rate_s.add(&s_h).scale(half);
+                let bt_s = rate_s.sub(&s_h).scale(half);
+                let i_sdot = ic[b].mul_motion(&k.s_rate);
+                let f: Force<Sym> = i_sdot.add(&b_s);
+                // Rows of this joint's and its ancestors' columns: C_ik = S_i · F_k.
+                let mut row = Some(b);
+                while let Some(r) = row {
+                    for i in cols[r].clone() {
+                        let e = i.s.dot(&f);
+                        put(&i, &k, e);
+                    }
+                    row = parents[r];
                 }
-                row = parents[r];
-            }
-            // Row k against the columns of strict ancestors i:
-            // C_ki = Ṡ_i · I^c S_k + S_i · B^cᵀ S_k.
-            let mut up = parents[b];
-            while let Some(r) = up {
-                for i in cols[r].clone() {
-                    let x = i.s_rate.dot(g, &rho);
-                    let y = i.s.dot(g, &bt_s);
-                    let e = g.add(x, y);
-                    put(g, &k, &i, e);
+                // Row k against the columns of strict ancestors i:
+                // C_ki = Ṡ_i · I^c S_k + S_i · B^cᵀ S_k.
+                let mut up = parents[b];
+                while let Some(r) = up {
+                    for i in cols[r].clone() {
+                        let x = i.s_rate.dot(&rho);
+                        let y = i.s.dot(&bt_s);
+                        put(&k, &i, x + y);
+                    }
+                    up = parents[r];
                 }
-                up = parents[r];
             }
         }
-    }
-    c
+        c.into_iter().map(|x| x.0).collect()
+    })
 }

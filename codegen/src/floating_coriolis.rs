@@ -7,6 +7,8 @@
 //! runtime's `floating::coriolis_matrix`: each body's Jacobian columns (and
 //! their rates `ᵇX_j (v_j × S_j)`) in its own coordinates, walking up the tree.
 
+use symdyn_algorithms::Motion;
+
 use crate::expr::{Graph, Id};
 use crate::joint::SymJoint;
 use crate::kinematics::SymModel;
@@ -14,22 +16,10 @@ use crate::rnea::velocities;
 use crate::spatial::{SymForce, SymInertia, SymMotion};
 use crate::sym::{SymOps, SymTransform};
 
-/// `a × b` of two motions: `(ω_a × ω_b, ω_a × v_b + v_a × ω_b)`.
+/// `a × b` of two motions (`symdyn_algorithms`' `Motion::cross`).
 fn cross_motion(g: &mut Graph, a: &SymMotion, b: &SymMotion) -> SymMotion {
-    let angular = g.cross(&a.angular, &b.angular);
-    let wv = g.cross(&a.angular, &b.linear);
-    let vw = g.cross(&a.linear, &b.angular);
-    SymMotion {
-        angular,
-        linear: g.vadd(&wv, &vw),
-    }
-}
-
-fn sub_force(g: &mut Graph, a: &SymForce, b: &SymForce) -> SymForce {
-    SymForce {
-        angular: g.vsub(&a.angular, &b.angular),
-        linear: g.vsub(&a.linear, &b.linear),
-    }
+    let (a, b) = (Motion::from(a), Motion::from(b));
+    SymMotion::from(&g.scope(|| a.cross(&b)))
 }
 
 /// `I sdot + B(v) s`.
@@ -47,7 +37,7 @@ fn column_force(
     let ivxs = inertia.mul_motion(g, &vxs);
     let a = v.add_cross_force(g, &zero, &is);
     let ac = s.add_cross_force(g, &a, &iv);
-    let b = sub_force(g, &ac, &ivxs);
+    let b = ac.sub(g, &ivxs);
     let half = g.constant(0.5);
     let b = SymForce {
         angular: g.vscale(half, &b.angular),

@@ -164,3 +164,12 @@ impl From<&Force<Sym>> for SymForce {
         }
     }
 }
+
+impl From<&SymMotion> for Motion<Sym> {
+    fn from(m: &SymMotion) -> Self {
+        Motion {
+            angular: syms(m.angular),
+            linear: syms(m.linear),
+        }
+    }
+}
