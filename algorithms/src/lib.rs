@@ -44,6 +44,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod algebra;
+pub mod centroidal;
 pub mod configuration;
 pub mod crba;
 pub mod energy;
