@@ -69,6 +69,24 @@ pub trait JointModel<S: Scalar> {
     ) -> Motion<S>;
     /// `I S_k`: the force a unit acceleration of column `k` asks of inertia `c`.
     fn inertia_times_column(&self, c: &Inertia<S>, k: usize) -> Force<S>;
+    /// The tangent map into `out` (`nq` entries): `d/dε integrate(q, ε v)`
+    /// at `ε = 0`, the configuration's rate for the velocity `v`.
+    fn tangent(&self, q: &[S], v: &[S], out: &mut [S]);
+}
+
+/// The rate of a quaternion `[u, s]` (child-frame rotation) for the body
+/// angular velocity `w`: `½ (u, s) ⊗ (w, 0) = ½ (s w + u × w, −u·w)`.
+fn quaternion_rate<S: Scalar>(q: &[S], w: &Vec3<S>, out: &mut [S]) {
+    let (u, s) = ([q[0], q[1], q[2]], q[3]);
+    let sw = vscale(s, w);
+    let uxw = cross(&u, w);
+    let vec = vadd(&sw, &uxw);
+    let d = crate::algebra::dot(&u, w);
+    let (half, minus_half) = (S::constant(0.5), S::constant(-0.5));
+    for k in 0..3 {
+        out[k] = half * vec[k];
+    }
+    out[3] = minus_half * d;
 }
 
 /// Rotation about a unit axis (revolute and continuous joints).
@@ -219,6 +237,9 @@ impl<S: Scalar> JointModel<S> for Revolute {
             linear: cross(&axis, &c.first_moment),
         }
     }
+    fn tangent(&self, _q: &[S], v: &[S], out: &mut [S]) {
+        out[0] = v[0];
+    }
 }
 
 impl<S: Scalar> JointModel<S> for Prismatic {
@@ -271,6 +292,9 @@ impl<S: Scalar> JointModel<S> for Prismatic {
             linear: vscale(c.mass, &axis),
         }
     }
+    fn tangent(&self, _q: &[S], v: &[S], out: &mut [S]) {
+        out[0] = v[0];
+    }
 }
 
 impl<S: Scalar> JointModel<S> for Spherical {
@@ -317,6 +341,9 @@ impl<S: Scalar> JointModel<S> for Spherical {
             angular: mv(&c.rotational, &e),
             linear: cross(&e, &c.first_moment),
         }
+    }
+    fn tangent(&self, q: &[S], v: &[S], out: &mut [S]) {
+        quaternion_rate(q, &[v[0], v[1], v[2]], out);
     }
 }
 
@@ -372,6 +399,14 @@ impl<S: Scalar> JointModel<S> for Planar {
     }
     fn inertia_times_column(&self, c: &Inertia<S>, k: usize) -> Force<S> {
         c.mul_motion(&JointModel::<S>::column(self, k))
+    }
+    fn tangent(&self, q: &[S], v: &[S], out: &mut [S]) {
+        // (ẋ, ẏ) = R (vx, vy); (ċ, ṡ) = ω (−s, c).
+        let (c, s) = (q[2], q[3]);
+        out[0] = c * v[0] - s * v[1];
+        out[1] = s * v[0] + c * v[1];
+        out[2] = -(s * v[2]);
+        out[3] = c * v[2];
     }
 }
 
@@ -431,6 +466,13 @@ impl<S: Scalar> JointModel<S> for FreeFlyer {
     }
     fn inertia_times_column(&self, c: &Inertia<S>, k: usize) -> Force<S> {
         c.mul_motion(&JointModel::<S>::column(self, k))
+    }
+    fn tangent(&self, q: &[S], v: &[S], out: &mut [S]) {
+        // The base-frame translation in world axes, then the quaternion's rate.
+        let r = quaternion_rotation(&q[3..7]);
+        let dp = mv(&r, &[v[0], v[1], v[2]]);
+        out[..3].copy_from_slice(&dp);
+        quaternion_rate(&q[3..7], &[v[3], v[4], v[5]], &mut out[3..7]);
     }
 }
 
@@ -509,6 +551,9 @@ impl<S: Scalar> JointModel<S> for AnyJoint {
     }
     fn inertia_times_column(&self, c: &Inertia<S>, k: usize) -> Force<S> {
         dispatch!(self, j => j.inertia_times_column(c, k))
+    }
+    fn tangent(&self, q: &[S], v: &[S], out: &mut [S]) {
+        dispatch!(self, j => j.tangent(q, v, out))
     }
 }
 

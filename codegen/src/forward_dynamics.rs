@@ -55,13 +55,14 @@ pub struct Indefinite {
 pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indefinite> {
     let n = sm.model.nv();
     let flat: Vec<Id> = m.iter().flatten().copied().collect();
-    // Per independent joint: its coordinate range, or None for a free-flyer,
-    // which sits at the neutral pose (M does not depend on the base pose).
-    let ranges: Vec<Option<(f64, f64)>> = sm
-        .model
-        .independent_joints()
+    // Per independent joint: its coordinate range, or None for a joint of
+    // several coordinates (free-flyer, ball, planar), which sits at its
+    // neutral configuration (M does not depend on a free-flyer's pose).
+    let joints: Vec<_> = sm.model.independent_joints().collect();
+    let ranges: Vec<Option<(f64, f64)>> = joints
+        .iter()
         .map(|j| {
-            if j.kind == symdyn_model::JointKind::FreeFlyer {
+            if j.kind.nq() != 1 {
                 return None;
             }
             let bound = if j.kind.is_rotational() {
@@ -79,7 +80,7 @@ pub fn check_positive_definite(sm: &SymModel, m: &[Vec<Id>]) -> Result<(), Indef
             .enumerate()
             .flat_map(|(k, range)| {
                 let Some((lo, hi)) = *range else {
-                    return vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+                    return joints[k].kind.neutral().to_vec();
                 };
                 let t = if sample == 0 {
                     0.5

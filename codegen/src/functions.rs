@@ -11,6 +11,7 @@
 //! with [`generate_with`](crate::generate_with) and a [`FunctionDef`] of its own.
 
 use nalgebra::Vector3;
+use symdyn_algorithms::{AnyJoint, JointModel, Scalar};
 use symdyn_model::LinkFrame;
 
 use crate::error::{GenerateError, GenerateErrorKind};
@@ -18,8 +19,8 @@ use crate::expr::Id;
 use crate::expr::Input;
 use crate::kinematics::SymModel;
 use crate::params::InertialParams;
+use crate::scalar::Sym;
 use crate::signature::{Arg, Dim};
-use crate::sym::SymOps;
 use crate::{
     CoriolisChoice, CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea,
     rnea_derivatives,
@@ -673,44 +674,24 @@ fn tangent_width(l: &Lowering) -> usize {
 /// rate (mimic joints have no coordinates of their own).
 fn tangent_map(l: &mut Lowering, dir: &[Id]) -> std::collections::HashMap<Input, Id> {
     let model = l.sm.model;
-    let q = l.sm.q.clone();
-    let g = &mut l.sm.g;
+    let q: Vec<Sym> = l.sm.q.iter().map(|&x| Sym(x)).collect();
+    let dir: Vec<Sym> = dir.iter().map(|&x| Sym(x)).collect();
     let mut map = std::collections::HashMap::new();
-    let input = |k: usize| Input {
-        arg: Arg::Q.id(),
-        index: k as u16,
-    };
-    for joint in &model.joints {
-        if joint.mimic.is_some() {
-            continue;
-        }
-        let (iq, iv) = (joint.idx_q, joint.idx_v);
-        if joint.kind == symdyn_model::JointKind::FreeFlyer {
-            let pose = crate::joint::free_flyer_pose(g, &q[joint.q_range()]);
-            let lin = [dir[iv], dir[iv + 1], dir[iv + 2]];
-            let w = [dir[iv + 3], dir[iv + 4], dir[iv + 5]];
-            let dp = g.mv(&pose.r, &lin);
-            // ½ (u, s) ⊗ (ω, 0) = ½ (s ω + u × ω, −u·ω).
-            let (u, s) = ([q[iq + 3], q[iq + 4], q[iq + 5]], q[iq + 6]);
-            let sw = g.vscale(s, &w);
-            let uxw = g.cross(&u, &w);
-            let vec = g.vadd(&sw, &uxw);
-            let dot = g.dot(&u, &w);
-            let half = g.constant(0.5);
-            let minus_half = g.constant(-0.5);
-            for k in 0..3 {
-                map.insert(input(iq + k), dp[k]);
-                let h = g.mul(half, vec[k]);
-                map.insert(input(iq + 3 + k), h);
-            }
-            let hw = g.mul(minus_half, dot);
-            map.insert(input(iq + 6), hw);
-        } else {
-            for k in 0..joint.nq() {
-                map.insert(input(iq + k), dir[iv + k]);
+    l.sm.g.scope(|| {
+        let mut rate = [Sym::zero(); 7];
+        // Mimic joints have no coordinates of their own.
+        for joint in model.independent_joints() {
+            let (rq, rv) = (joint.q_range(), joint.v_range());
+            AnyJoint::of(joint).tangent(&q[rq.clone()], &dir[rv], &mut rate);
+            for (k, &x) in rq.zip(&rate) {
+                let input = Input {
+                    arg: Arg::Q.id(),
+                    index: k as u16,
+                };
+                map.insert(input, x.0);
             }
         }
-    }
+    });
     map
 }
 
