@@ -1,4 +1,4 @@
-//! The runtime's kinematics, RNEA, CRBA and energies (one source with the generator,
+//! The runtime's kinematics, RNEA, CRBA, energies and body-level Coriolis matrix (one source with the generator,
 //! `symdyn_algorithms`) against the frozen f64 implementations they replaced
 //! (`tests/frozen`), which share no code with them: random chains and trees
 //! with fixed and prismatic joints and rotated inertias, random floating
@@ -26,10 +26,10 @@ fn rel(a: &[f64], b: &[f64]) -> f64 {
 
 /// Every function on `states` random states of `model`; returns the worst
 /// relative disagreement per function.
-fn compare<const NQ: usize, const NV: usize>(model: &Model, seed: u64, states: usize) -> [f64; 5] {
+fn compare<const NQ: usize, const NV: usize>(model: &Model, seed: u64, states: usize) -> [f64; 6] {
     let mut r = rng(seed);
     let gravity = Vector3::new(0.3, -0.2, -9.81);
-    let mut worst = [0.0f64; 5];
+    let mut worst = [0.0f64; 6];
     for _ in 0..states {
         let q = SVector::<f64, NQ>::from_column_slice(&random_configuration(&mut r, model, 2.0));
         let v = SVector::<f64, NV>::from_fn(|_, _| r.random_range(-2.0..2.0));
@@ -60,20 +60,23 @@ fn compare<const NQ: usize, const NV: usize>(model: &Model, seed: u64, states: u
             frozen::potential_energy::<NQ, NV>(model, &gravity, &q),
         ];
         worst[4] = worst[4].max(rel(&ex, &ey));
+        let cx = floating::coriolis_matrix::<NQ, NV>(model, &q, &v);
+        let cy = frozen::coriolis_matrix::<NQ, NV>(model, &q, &v);
+        worst[5] = worst[5].max(rel(cx.as_slice(), cy.as_slice()));
     }
     worst
 }
 
-fn compare_fixed<const N: usize>(model: &Model, seed: u64) -> [f64; 5] {
+fn compare_fixed<const N: usize>(model: &Model, seed: u64) -> [f64; 6] {
     compare::<N, N>(model, seed, 20)
 }
 
-fn compare_floating<const NQ: usize, const NV: usize>(model: &Model, seed: u64) -> [f64; 5] {
+fn compare_floating<const NQ: usize, const NV: usize>(model: &Model, seed: u64) -> [f64; 6] {
     compare::<NQ, NV>(model, seed, 20)
 }
 
-fn assert_close(what: &str, worst: [f64; 5]) {
-    for (name, w) in ["fk", "jacobian", "rnea", "crba", "energy"]
+fn assert_close(what: &str, worst: [f64; 6]) {
+    for (name, w) in ["fk", "jacobian", "rnea", "crba", "energy", "coriolis"]
         .iter()
         .zip(worst)
     {

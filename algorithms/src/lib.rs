@@ -46,6 +46,7 @@
 pub mod algebra;
 pub mod centroidal;
 pub mod configuration;
+pub mod coriolis;
 pub mod crba;
 pub mod energy;
 pub mod forward_dynamics;

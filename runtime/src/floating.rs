@@ -21,8 +21,8 @@ use nalgebra::{SMatrix, SVector, Vector3};
 
 use crate::forward_dynamics::ForwardDynamicsError;
 use symdyn_algorithms::{
-    Inertia, Placements, Stack, crba as generic_crba, energy as generic_energy,
-    rnea as generic_rnea,
+    Inertia, Placements, Stack, coriolis as generic_coriolis, crba as generic_crba,
+    energy as generic_energy, rnea as generic_rnea,
 };
 use symdyn_model::{Force, LinkFrame, Model, Motion, RigidTransform, SpatialInertia};
 
@@ -308,14 +308,6 @@ pub fn centroidal_momentum_matrix<const NQ: usize, const NV: usize>(
     a
 }
 
-/// `B(v) s = ½ (v ×* (I s) − I (v × s) + s ×* (I v))`: the body-level
-/// Coriolis factor of Echeverri, Wensing et al. (`B(v) v = v ×* I v`, and
-/// `İ − 2B` skew-symmetric), applied to the motion `s`.
-fn coriolis_factor_times(inertia: &SpatialInertia, v: &Motion, s: &Motion) -> Force {
-    (v.cross_force(&(*inertia * *s)) - *inertia * v.cross(s) + s.cross_force(&(*inertia * *v)))
-        * 0.5
-}
-
 /// The Coriolis matrix `C(q, v)` with `C v = RNE(q, v, 0) − g(q)` and `Ṁ − 2C`
 /// skew-symmetric, for any velocity coordinates (the free-flyer's body-frame
 /// twist included, where Christoffel symbols of `M` do not apply):
@@ -327,39 +319,16 @@ pub fn coriolis_matrix<const NQ: usize, const NV: usize>(
     q: &SVector<f64, NQ>,
     v: &VelocityVector<NV>,
 ) -> VelocityMatrix<NV> {
-    check::<NQ, NV>(model);
-    let x = local_transforms::<NQ, NV>(model, q);
-    let vel = body_velocities::<NQ, NV>(model, q, v);
-    let mut c = VelocityMatrix::<NV>::zeros();
-    // (coordinate, J column, J̇ column), body coordinates of the current body.
-    let mut cols = [(0usize, Motion::zero(), Motion::zero()); NV];
-    for (i, joint) in model.joints.iter().enumerate() {
-        let inertia = SpatialInertia::from(&joint.inertia);
-        let mut n = 0;
-        // Pose of body i in the frame of body j, walking up from j = i.
-        let mut t = RigidTransform::identity();
-        let mut j = i;
-        loop {
-            let jj = &model.joints[j];
-            for (k, col) in jj.v_range().enumerate() {
-                let s = jj.motion_column(k);
-                cols[n] = (
-                    col,
-                    t.inv_act_motion(&s),
-                    t.inv_act_motion(&vel[j].cross(&s)),
-                );
-                n += 1;
-            }
-            let Some(p) = jj.parent else { break };
-            t = x[j].compose(&t);
-            j = p;
-        }
-        for &(cb, sb, sdb) in &cols[..n] {
-            let f = inertia * sdb + coriolis_factor_times(&inertia, &vel[i], &sb);
-            for &(ca, sa, _) in &cols[..n] {
-                c[(ca, cb)] += sa.dot(&f);
-            }
-        }
-    }
-    c
+    let x = placements::<NQ, NV>(model, q);
+    let vel = generic_rnea::velocities::<f64, Stack<NV>>(model, &x.local, v.as_slice());
+    // The algorithm writes row-major: nalgebra's column-major storage then holds Cᵀ.
+    let mut ct = VelocityMatrix::<NV>::zeros();
+    generic_coriolis::coriolis_matrix::<f64, Stack<NV>>(
+        model,
+        &x.local,
+        &vel.v,
+        |i| inertia(model, i),
+        ct.as_mut_slice(),
+    );
+    ct.transpose()
 }

@@ -353,3 +353,58 @@ pub fn centroidal_momentum_matrix<const NQ: usize, const NV: usize>(
     }
     a
 }
+/// `B(v) s = ½ (v ×* (I s) − I (v × s) + s ×* (I v))`: the body-level
+/// Coriolis factor of Echeverri, Wensing et al. (`B(v) v = v ×* I v`, and
+/// `İ − 2B` skew-symmetric), applied to the motion `s`.
+fn coriolis_factor_times(inertia: &SpatialInertia, v: &Motion, s: &Motion) -> Force {
+    (v.cross_force(&(*inertia * *s)) - *inertia * v.cross(s) + s.cross_force(&(*inertia * *v)))
+        * 0.5
+}
+
+/// The Coriolis matrix `C(q, v)` with `C v = RNE(q, v, 0) − g(q)` and `Ṁ − 2C`
+/// skew-symmetric, for any velocity coordinates (the free-flyer's body-frame
+/// twist included, where Christoffel symbols of `M` do not apply):
+/// `C = Σ_b J_bᵀ (I_b J̇_b + B(v_b) J_b)` over the bodies' Jacobians in body
+/// coordinates (`J̇` the derivative of the world-frame columns, seen in the
+/// body: `ᵇX_j (v_j × S_j)`). `O(n d²)`, `d` the tree depth.
+pub fn coriolis_matrix<const NQ: usize, const NV: usize>(
+    model: &Model,
+    q: &SVector<f64, NQ>,
+    v: &VelocityVector<NV>,
+) -> VelocityMatrix<NV> {
+    check::<NQ, NV>(model);
+    let x = local_transforms::<NQ, NV>(model, q);
+    let vel = body_velocities::<NQ, NV>(model, q, v);
+    let mut c = VelocityMatrix::<NV>::zeros();
+    // (coordinate, J column, J̇ column), body coordinates of the current body.
+    let mut cols = [(0usize, Motion::zero(), Motion::zero()); NV];
+    for (i, joint) in model.joints.iter().enumerate() {
+        let inertia = SpatialInertia::from(&joint.inertia);
+        let mut n = 0;
+        // Pose of body i in the frame of body j, walking up from j = i.
+        let mut t = RigidTransform::identity();
+        let mut j = i;
+        loop {
+            let jj = &model.joints[j];
+            for (k, col) in jj.v_range().enumerate() {
+                let s = jj.motion_column(k);
+                cols[n] = (
+                    col,
+                    t.inv_act_motion(&s),
+                    t.inv_act_motion(&vel[j].cross(&s)),
+                );
+                n += 1;
+            }
+            let Some(p) = jj.parent else { break };
+            t = x[j].compose(&t);
+            j = p;
+        }
+        for &(cb, sb, sdb) in &cols[..n] {
+            let f = inertia * sdb + coriolis_factor_times(&inertia, &vel[i], &sb);
+            for &(ca, sa, _) in &cols[..n] {
+                c[(ca, cb)] += sa.dot(&f);
+            }
+        }
+    }
+    c
+}
