@@ -28,7 +28,8 @@
 //!   the floating-base reference.
 //! - `rayon`: [`batch::par_eval`], batched evaluation in parallel chunks.
 //! - `alloc` (implied by `std`): what needs a heap, [`trajectory::JointPath`]
-//!   and [`trajectory::solve_path`], [`simulate::Simulator::record`].
+//!   and [`trajectory::solve_path`], [`simulate::Simulator::record`], and
+//!   [`reach`], which finds the nearest drawable circle.
 //!
 //! Without them (`default-features = false`) the crate is `#![no_std]` and
 //! needs nothing but `core`: the robot traits, the floating-base manifold
@@ -68,6 +69,8 @@ pub mod kinematics;
 pub mod linearize;
 #[cfg(not(feature = "std"))]
 mod math;
+#[cfg(feature = "alloc")]
+pub mod reach;
 #[cfg(feature = "std")]
 pub mod rnea;
 #[cfg(feature = "std")]

@@ -20,14 +20,14 @@ use clap::{Args, ValueEnum};
 use nalgebra::{Matrix3, Vector3};
 use symdyn::generated::{Hobby5, Panda, Ur5e};
 use symdyn::runtime::control::{Reference, ScaledGravity};
-use symdyn::runtime::identify::with_payload_at;
-use symdyn::runtime::ik::{self, IkSolver};
+use symdyn::runtime::identify::model_with_payload_at;
+use symdyn::runtime::ik;
+use symdyn::runtime::reach::{self, Adjusted, NotPlanned, Search, Undrawable, limit_margin};
 use symdyn::runtime::simulate::{Sample, SimConfig, SimError, Simulator, State};
 use symdyn::runtime::trajectory::{
-    CartesianPath, Circle, JointPath, PathError, PathOptions, Plane, solve_path,
+    CartesianPath, Circle, JointPath, PathError, PathOptions, Plane,
 };
-use symdyn::runtime::{Dynamics, JointVector, Kinematics, so3};
-use symdyn::runtime::{GenericRobot, Inertia, Model, SpatialInertia};
+use symdyn::runtime::{Dynamics, GenericRobot, JointVector, Kinematics, so3};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_count};
@@ -276,12 +276,10 @@ struct Plan<const N: usize> {
     time: Duration,
 }
 
-/// The smallest distance from a joint limit a drawable circle keeps, rad.
-const MIN_MARGIN: f64 = 0.05;
-
 /// Solves IK at every `dt` sample of the circle. A circle that cannot be
-/// drawn (IK fails along it, or it passes within [`MIN_MARGIN`] of a joint
-/// limit) is replaced by the nearest one that can, unless `--exact`.
+/// drawn (IK fails along it, or it passes within the search's margin of a
+/// joint limit) is replaced by the nearest one that can, unless `--exact`
+/// ([`reach::plan_circle`]); this words what it did.
 fn plan<const N: usize, R>(
     robot: &R,
     task: &mut Task<N>,
@@ -298,227 +296,108 @@ where
         null_space_gain: a.null_space_gain,
         ..PathOptions::default()
     };
-    let (lower, upper) = (robot.q_min(), robot.q_max());
-    let seed = task.seed;
-    let attempt = |circle: &Circle| -> Result<JointPath<N>, PathError> {
-        solve_path(robot, circle, &seed, &opts)
-    };
-    let first = attempt(&task.circle);
-    let failure = match &first {
-        Ok(path) => {
-            let (margin, joint, k) = limit_margin(path, &lower, &upper);
-            if margin >= MIN_MARGIN || a.exact {
-                return Ok(Plan {
-                    path: first.expect("matched Ok"),
-                    time: started.elapsed(),
-                });
-            }
-            format!(
-                "its path passes {margin:.3} rad from the limit of {} at t = {:.3} s, within \
-                 the {MIN_MARGIN} rad a drawable circle keeps",
-                robot.joint_names()[joint],
-                path.time(k)
-            )
-        }
-        Err(e) => {
-            let reachability = matches!(
-                e,
-                PathError::NotConverged { .. }
-                    | PathError::Discontinuous { .. }
-                    | PathError::Singular { .. }
-            );
-            if a.exact || !reachability {
-                return Err(format!(
-                    "IK along the circle failed for {name}: {e}\nhint: {}",
-                    path_hint(e, a, &opts)
-                )
-                .into());
-            }
-            failure_reason(robot, &task.circle, e, task.kind)
-        }
-    };
-    if let Some((circle, path, distance)) = nearest_circle(&task.circle, &attempt, &lower, &upper) {
-        task.circle = circle;
-        task.moved = Some((failure, distance));
-        return Ok(Plan {
-            path,
-            time: started.elapsed(),
-        });
-    }
+    let search = Search::default();
+    let names = robot.joint_names();
+    let planned = reach::plan_circle(
+        robot,
+        &task.circle,
+        &task.seed,
+        &opts,
+        (!a.exact).then_some(&search),
+    );
     let nothing_near = format!(
         "no circle with the same radius, plane and orientation and its centre within \
-         {NEAREST_MAX} m of it can be drawn (keeping {MIN_MARGIN} rad from every joint limit)"
+         {} m of it can be drawn (keeping {} rad from every joint limit)",
+        search.max_offset, search.min_margin
     );
-    match first {
-        // Drawable, only close to a limit, and nothing nearby is better.
-        Ok(path) => {
-            eprintln!("warning: {name}: the circle {failure}, and {nothing_near}; drawing it");
+    match planned {
+        Ok(planned) => {
+            match &planned.adjusted {
+                None => {}
+                Some(Adjusted::Moved { why, offset }) => {
+                    task.moved = Some((undrawable(why, &names, &search), *offset));
+                }
+                // Drawable, only close to a limit, and nothing nearby is better.
+                Some(Adjusted::KeptNearLimit { why }) => eprintln!(
+                    "warning: {name}: the circle {}, and {nothing_near}; drawing it",
+                    undrawable(why, &names, &search)
+                ),
+            }
+            task.circle = planned.circle;
             Ok(Plan {
-                path,
+                path: planned.path,
                 time: started.elapsed(),
             })
         }
-        Err(e) => Err(format!(
-            "IK along the circle failed for {name}: {e}; {name} cannot draw this circle: \
-             {failure}, and {nothing_near}\nhint: {}",
-            path_hint(&e, a, &opts)
+        Err(NotPlanned { error, why: None }) => Err(format!(
+            "IK along the circle failed for {name}: {error}\nhint: {}",
+            path_hint(&error, a, &opts)
+        )
+        .into()),
+        Err(NotPlanned {
+            error,
+            why: Some(why),
+        }) => Err(format!(
+            "IK along the circle failed for {name}: {error}; {name} cannot draw this circle: \
+             {}, and {nothing_near}\nhint: {}",
+            undrawable(&why, &names, &search),
+            path_hint(&error, a, &opts)
         )
         .into()),
     }
 }
 
-/// The smallest distance of any path sample's joint from its limits:
-/// `(margin, joint, sample)`.
-fn limit_margin<const N: usize>(
-    path: &JointPath<N>,
-    lower: &JointVector<N>,
-    upper: &JointVector<N>,
-) -> (f64, usize, usize) {
-    let mut worst = (f64::INFINITY, 0, 0);
-    for (k, q) in path.q.iter().enumerate() {
-        for i in 0..N {
-            let m = (q[i] - lower[i]).min(upper[i] - q[i]);
-            if m < worst.0 {
-                worst = (m, i, k);
-            }
-        }
-    }
-    worst
-}
-
-/// Why the circle's path fails, in one clause: for a point IK cannot meet,
-/// the best of a hundred restarts and the joints it holds at a limit.
-fn failure_reason<const N: usize, R>(
-    robot: &R,
-    circle: &Circle,
-    e: &PathError,
-    kind: ik::Task,
-) -> String
-where
-    R: Kinematics<N> + ?Sized,
-{
-    let t = match e {
-        PathError::NotConverged { t, .. } => *t,
-        PathError::Discontinuous { t, joint, step } => {
-            return format!(
-                "its IK path jumps between IK branches at t = {t:.3} s ({} moves {step:.3} rad \
-                 in one sample): no continuous path within the joint limits follows it",
-                robot.joint_names()[*joint]
-            );
-        }
-        PathError::Singular { t } => {
-            return format!("its path meets a singularity of the arm at t = {t:.3} s");
-        }
-        other => return other.to_string(),
+/// Why the circle cannot be drawn, in one clause (after "the circle" or
+/// "cannot draw this circle:").
+fn undrawable(why: &Undrawable, names: &[&str], search: &Search) -> String {
+    let at = |t: f64, p: &Vector3<f64>| {
+        format!(
+            "the point ({:.3}, {:.3}, {:.3}) m at t = {t:.3} s",
+            p.x, p.y, p.z
+        )
     };
-    let target = circle.sample(t);
-    let lm = ik::LevenbergMarquardt {
-        task: kind,
-        ..ik::LevenbergMarquardt::default()
-    };
-    let mid = JointVector::<N>::from_fn(|i, _| {
-        let (lo, hi) = (robot.q_min()[i], robot.q_max()[i]);
-        if lo.is_finite() && hi.is_finite() {
-            0.5 * (lo + hi)
-        } else {
-            0.0
-        }
-    });
-    let p = target.position;
-    let at = format!(
-        "the point ({:.3}, {:.3}, {:.3}) m at t = {t:.3} s",
-        p.x, p.y, p.z
-    );
-    match lm.solve(robot, &target.pose(), &mid) {
-        Ok(sol) if sol.converged => format!(
-            "no continuous IK path within the joint limits reaches {at} (a solution there \
-             exists only on another IK branch)"
+    match why {
+        Undrawable::NearLimit { margin, joint, t } => format!(
+            "its path passes {margin:.3} rad from the limit of {} at t = {t:.3} s, within \
+             the {} rad a drawable circle keeps",
+            names[*joint], search.min_margin
         ),
-        Ok(sol) => {
-            let (lo, hi) = (robot.q_min(), robot.q_max());
-            let names = robot.joint_names();
-            let pinned: Vec<&str> = (0..N)
-                .filter(|&i| (sol.q[i] - lo[i]).abs() < 1e-3 || (hi[i] - sol.q[i]).abs() < 1e-3)
-                .map(|i| names[i])
-                .collect();
-            let limits = if pinned.is_empty() {
+        Undrawable::BranchJump { t, joint, step } => format!(
+            "its IK path jumps between IK branches at t = {t:.3} s ({} moves {step:.3} rad \
+             in one sample): no continuous path within the joint limits follows it",
+            names[*joint]
+        ),
+        Undrawable::Singular { t } => {
+            format!("its path meets a singularity of the arm at t = {t:.3} s")
+        }
+        Undrawable::OtherBranch { t, point } => format!(
+            "no continuous IK path within the joint limits reaches {} (a solution there \
+             exists only on another IK branch)",
+            at(*t, point)
+        ),
+        Undrawable::OutOfReach {
+            t,
+            point,
+            attempts,
+            position_error,
+            orientation_error,
+            at_limit,
+        } => {
+            let limits = if at_limit.is_empty() {
                 String::new()
             } else {
+                let pinned: Vec<&str> = at_limit.iter().map(|&i| names[i]).collect();
                 format!(", with {} at a limit", pinned.join(", "))
             };
             format!(
-                "{at} is out of reach within the joint limits (the best of {} IK attempts stays \
-                 {:.1e} m and {:.1e} rad away{limits})",
-                sol.restarts + 1,
-                sol.position_error,
-                sol.orientation_error
+                "{} is out of reach within the joint limits (the best of {attempts} IK attempts \
+                 stays {position_error:.1e} m and {orientation_error:.1e} rad away{limits})",
+                at(*t, point)
             )
         }
-        Err(e) => e.to_string(),
+        Undrawable::Ik(e) => e.to_string(),
+        Undrawable::Path(e) => e.to_string(),
     }
-}
-
-/// How far the nearest-circle search moves the centre, m.
-const NEAREST_MAX: f64 = 0.2;
-/// Its grid step, m.
-const NEAREST_STEP: f64 = 0.025;
-
-/// The nearest drawable circle: the same radius, plane, orientation and
-/// timing, the centre moved by the smallest offset on a grid of
-/// [`NEAREST_STEP`] in the circle's plane and along its normal, up to
-/// [`NEAREST_MAX`] (nearest first; among equals, the first in a fixed order),
-/// whose path keeps [`MIN_MARGIN`] from every limit.
-fn nearest_circle<const N: usize, F>(
-    circle: &Circle,
-    attempt: &F,
-    lower: &JointVector<N>,
-    upper: &JointVector<N>,
-) -> Option<(Circle, JointPath<N>, f64)>
-where
-    F: Fn(&Circle) -> Result<JointPath<N>, PathError> + Sync,
-{
-    use rayon::prelude::*;
-    let n = circle.u.cross(&circle.v);
-    let steps = (NEAREST_MAX / NEAREST_STEP).round() as i32;
-    let mut offsets: Vec<Vector3<f64>> = Vec::new();
-    for i in -steps..=steps {
-        for j in -steps..=steps {
-            for k in -steps..=steps {
-                let d = (circle.u * i as f64 + circle.v * j as f64 + n * k as f64) * NEAREST_STEP;
-                if d.norm() > 0.0 && d.norm() <= NEAREST_MAX + 1e-9 {
-                    offsets.push(d);
-                }
-            }
-        }
-    }
-    offsets.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
-    // Shells of equal distance, each tried in parallel; the first shell
-    // with a drawable circle wins.
-    let mut start = 0;
-    while start < offsets.len() {
-        let r = offsets[start].norm();
-        let end = offsets[start..]
-            .iter()
-            .position(|d| d.norm() > r + 1e-9)
-            .map_or(offsets.len(), |p| start + p);
-        let found = offsets[start..end].par_iter().find_first(|d| {
-            let c = Circle {
-                center: circle.center + **d,
-                ..*circle
-            };
-            attempt(&c).is_ok_and(|p| limit_margin(&p, lower, upper).0 >= MIN_MARGIN)
-        });
-        if let Some(d) = found {
-            let c = Circle {
-                center: circle.center + *d,
-                ..*circle
-            };
-            let path = attempt(&c).ok()?;
-            return Some((c, path, d.norm()));
-        }
-        start = end;
-    }
-    None
 }
 
 /// What to change when the path fails, naming the options that cause it.
@@ -617,42 +496,6 @@ struct Run<const N: usize> {
 /// The PID integral gain of `circle`, in units of `M_ii ω³`.
 const PID_KI: f64 = 0.25;
 
-/// `model` with a point mass `mass` at the origin of link `tip`, added to the
-/// last body's inertial parameters, as a generic robot.
-fn payload_plant<const N: usize>(
-    model: &Model,
-    tip: &str,
-    mass: f64,
-) -> Result<GenericRobot<N>, CliError> {
-    let mut params = symdyn::model::params::model_params(model);
-    with_payload_at(
-        model,
-        &mut params,
-        tip,
-        mass,
-        Vector3::zeros(),
-        Matrix3::zeros(),
-    )?;
-    let mut heavier = model.clone();
-    for (b, joint) in heavier.joints.iter_mut().enumerate() {
-        let p: [f64; 10] = params[10 * b..10 * b + 10].try_into().expect("10 per body");
-        let s = SpatialInertia::from_params(&p);
-        // Back to (m, c, I_c): I_c = I_o − m (|c|² 1 − c cᵀ).
-        let com = if s.mass > 0.0 {
-            s.first_moment / s.mass
-        } else {
-            Vector3::zeros()
-        };
-        let shift = (Matrix3::identity() * com.norm_squared() - com * com.transpose()) * s.mass;
-        joint.inertia = Inertia {
-            mass: s.mass,
-            com,
-            inertia: s.rotational - shift,
-        };
-    }
-    Ok(GenericRobot::<N>::new(heavier, Some(tip))?)
-}
-
 /// Simulates the plant (with the payload) under the chosen controller (with
 /// the scaled gravity model) from rest at the first path point.
 fn simulate<const N: usize, R>(
@@ -670,7 +513,14 @@ where
     // parametric path: `identify::with_payload_at` on the tip link), so the
     // plant is the generic runtime over the modified model.
     let with_payload = if a.payload != 0.0 {
-        Some(payload_plant::<N>(&info.model, &info.tip, a.payload)?)
+        let heavier = model_with_payload_at(
+            &info.model,
+            &info.tip,
+            a.payload,
+            Vector3::zeros(),
+            Matrix3::zeros(),
+        )?;
+        Some(GenericRobot::<N>::new(heavier, Some(&info.tip))?)
     } else {
         None
     };
@@ -822,29 +672,21 @@ impl<const N: usize> Metrics<N> {
     {
         let (lower, upper) = (robot.q_min(), robot.q_max());
         let names = robot.joint_names();
-        let (m, j, k) = limit_margin(path, &lower, &upper);
+        let on_path = limit_margin(&path.q, &lower, &upper);
         let path_margin = Margin {
-            margin: m,
-            joint: names[j].to_string(),
-            t: path.time(k),
+            margin: on_path.margin,
+            joint: names[on_path.joint].to_string(),
+            t: path.time(on_path.sample),
         };
-        let mut sim = (f64::INFINITY, 0, 0.0);
-        for r in rows {
-            for i in 0..N {
-                let m = (r.q[i] - lower[i]).min(upper[i] - r.q[i]);
-                if m < sim.0 {
-                    sim = (m, i, r.t);
-                }
-            }
-        }
+        let simulated = limit_margin(rows.iter().map(|r| &r.q), &lower, &upper);
         Self {
             path: PathQuality::measure(robot, &task.circle, task.kind, path),
             tracking: Tracking::measure(rows),
             path_margin,
             sim_margin: Margin {
-                margin: sim.0,
-                joint: names[sim.1].to_string(),
-                t: sim.2,
+                margin: simulated.margin,
+                joint: names[simulated.joint].to_string(),
+                t: rows.get(simulated.sample).map_or(0.0, |r| r.t),
             },
         }
     }

@@ -174,6 +174,46 @@ pub fn with_payload_at(
     )
 }
 
+/// `model` carrying a rigid payload in the frame of `link` (as in
+/// [`with_payload_at`]): the inertia of the body `link` is fixed to becomes
+/// that body's plus the payload's, the other bodies are unchanged. A plant
+/// with a load its controller's model does not know
+/// (`GenericRobot::new(model_with_payload_at(..)?, tip)`).
+pub fn model_with_payload_at(
+    model: &Model,
+    link: &str,
+    mass: f64,
+    com: Vector3<f64>,
+    inertia: Matrix3<f64>,
+) -> Result<Model, IdentifyError> {
+    let mut params = model_params(model);
+    with_payload_at(model, &mut params, link, mass, com, inertia)?;
+    // `with_payload_at` refused a link without a body.
+    let body = model
+        .link(link)
+        .ok()
+        .and_then(|f| f.body)
+        .expect("with_payload_at checked the link");
+    let p: [f64; 10] = params[10 * body..10 * body + 10]
+        .try_into()
+        .expect("10 parameters per body");
+    let s = SpatialInertia::from_params(&p);
+    // Back to (m, c, I_c): I_c = I_o − m (|c|² 1 − c cᵀ).
+    let c = if s.mass > 0.0 {
+        s.first_moment / s.mass
+    } else {
+        Vector3::zeros()
+    };
+    let shift = (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * s.mass;
+    let mut out = model.clone();
+    out.joints[body].inertia = Inertia {
+        mass: s.mass,
+        com: c,
+        inertia: s.rotational - shift,
+    };
+    Ok(out)
+}
+
 /// Adds the rigid body (`mass`, centre of mass `com` and inertia about it,
 /// both in body `body`'s frame) to body `body`'s parameters.
 fn add_rigid_body(
@@ -198,4 +238,54 @@ fn add_rigid_body(
         *p += a;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two links on pitch joints, 0.5 m apart, with a `tool` frame 0.2 m
+    /// beyond the second joint (fixed to the second body).
+    fn two_link() -> Model {
+        let urdf = r#"<robot name="two"><link name="base"/>
+          <link name="a"><inertial><origin xyz="0.25 0 0"/><mass value="2"/>
+            <inertia ixx="0.01" iyy="0.05" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial></link>
+          <link name="b"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>
+            <inertia ixx="0.01" iyy="0.02" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial></link>
+          <link name="tool"/>
+          <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+            <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+          <joint name="j2" type="revolute"><parent link="a"/><child link="b"/>
+            <origin xyz="0.5 0 0"/><axis xyz="0 1 0"/>
+            <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+          <joint name="t" type="fixed"><parent link="b"/><child link="tool"/>
+            <origin xyz="0.2 0 0"/></joint></robot>"#;
+        Model::from_urdf_str(urdf, "two.urdf").unwrap()
+    }
+
+    #[test]
+    fn a_model_with_a_payload_has_the_payload_parameters() {
+        let model = two_link();
+        let com = Vector3::new(0.05, 0.0, 0.01);
+        let inertia = Matrix3::from_diagonal(&Vector3::new(1e-3, 2e-3, 3e-3));
+        let heavier = model_with_payload_at(&model, "tool", 0.7, com, inertia).unwrap();
+        let mut want = model_params(&model);
+        with_payload_at(&model, &mut want, "tool", 0.7, com, inertia).unwrap();
+        let got = model_params(&heavier);
+        for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert!((g - w).abs() < 1e-14, "{}: {g} against {w}", param_name(k));
+        }
+        // The first body is untouched, bit for bit.
+        assert_eq!(heavier.joints[0].inertia, model.joints[0].inertia);
+        assert_eq!(heavier.joints[1].inertia.mass, 1.7);
+    }
+
+    #[test]
+    fn a_payload_on_the_root_is_refused() {
+        let model = two_link();
+        let e = model_with_payload_at(&model, "base", 1.0, Vector3::zeros(), Matrix3::zeros());
+        assert!(matches!(e, Err(IdentifyError::InvalidValue(_))), "{e:?}");
+        let e = model_with_payload_at(&model, "tool", -1.0, Vector3::zeros(), Matrix3::zeros());
+        assert!(matches!(e, Err(IdentifyError::InvalidValue(_))), "{e:?}");
+    }
 }
