@@ -32,9 +32,9 @@ use crate::scalar::Sym;
 /// `d/dε τ(integrate(q, ε e_j))`). `qd`, `qdd` are velocity-sized ids
 /// (zeros give the derivatives of gravity, or of the bias forces).
 ///
-/// Every trunk depth ([`depths`]) is built, with each form of the diagonal
-/// ([`OwnRow`]), and the one with the fewest operations kept. Each further
-/// candidate is a dead part of the graph.
+/// Every trunk depth ([`Formulation::depth`], up to 4) is built, with each
+/// form of the diagonal ([`OwnRow`]), and the one with the fewest operations
+/// kept; the others stay in the graph as dead nodes.
 pub fn rnea_derivatives(
     sm: &mut SymModel,
     qd: &[Id],
