@@ -5,7 +5,7 @@
 //! `batch::fk(q: &[[f64; LANES]; DOF]) -> [[[f64; LANES]; 4]; 4]`: each
 //! `f64` of the scalar signature becomes a row of lanes, and lane `k` of every
 //! output is the scalar function of lane `k` of the inputs, bit for bit (the
-//! statements are the scalar ones on the lane type of [`crate::lanes`], whose
+//! statements are the scalar ones on the lane type of `crate::lanes`, whose
 //! operators do the same `f64` operation in every lane; Rust never contracts
 //! `a * b + c` into a fused multiply-add on its own). The code stays
 //! straight-line and branch-free, which is what LLVM vectorises: on a target

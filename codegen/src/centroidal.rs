@@ -2,7 +2,7 @@
 //! the base rows of the mass matrix: `symdyn_algorithms::centroidal` on graph
 //! handles.
 
-use symdyn_algorithms::{Transform, centroidal as generic};
+use symdyn_algorithms::centroidal as generic;
 
 use crate::expr::Id;
 use crate::kinematics::SymModel;
@@ -19,7 +19,7 @@ pub fn centroidal_momentum_matrix(sm: &mut SymModel, m: &[Vec<Id>]) -> Vec<Id> {
         "the centroidal momentum matrix is generated for a floating base"
     );
     let nv = sm.model.nv();
-    let base = Transform::from(&sm.pose[0]);
+    let base = sm.pose[0];
     let flat: Vec<Sym> = m.iter().flatten().map(|&x| Sym(x)).collect();
     let mut out = vec![Sym(sm.g.zero()); 6 * nv];
     sm.g.scope(|| generic::centroidal_momentum_matrix(&base, &flat, nv, &mut out));

@@ -57,7 +57,7 @@ fn in_trunk_frames(sm: &mut SymModel, depth: usize) -> Vec<Id> {
     let (model, params) = (sm.model, sm.params);
     let (n, nv) = (model.bodies(), model.nv());
     let parents: Vec<Option<usize>> = (0..n).map(|i| model.joints[i].parent).collect();
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let qd: Vec<Sym> = sm.qd.iter().map(|&x| Sym(x)).collect();
     sm.g.scope(|| {
         // Gravity plays no part in C; the base accelerations are unused.

@@ -15,7 +15,7 @@ use crate::scalar::Sym;
 /// `M(q)`, row-major `nv × nv` (symmetric: `m[i][j]` and `m[j][i]` are one
 /// node): `symdyn_algorithms::crba`, run on graph handles.
 pub fn mass_matrix(sm: &mut SymModel) -> Vec<Vec<Id>> {
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let (model, params) = (sm.model, sm.params);
     let nv = model.nv();
     let mut m = vec![Sym(sm.g.zero()); nv * nv];

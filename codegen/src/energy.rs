@@ -8,12 +8,11 @@ use crate::expr::Id;
 use crate::kinematics::SymModel;
 use crate::rnea::velocities;
 use crate::scalar::Sym;
-use crate::spatial::SymMotion;
 
 /// `T = ½ Σ_b v_b · (I_b v_b)`: O(n), not via M.
 pub fn kinetic_energy(sm: &mut SymModel) -> Id {
     let qd = sm.qd.clone();
-    let v: Vec<_> = velocities(sm, &qd).iter().map(motion).collect();
+    let v = velocities(sm, &qd);
     let (model, params) = (sm.model, sm.params);
     sm.g.scope(|| {
         generic::kinetic_energy::<Sym, Heap>(model, &v, |i| SymModel::inertia_sym(model, params, i))
@@ -23,7 +22,7 @@ pub fn kinetic_energy(sm: &mut SymModel) -> Id {
 
 /// `U = −gᵀ Σ_b (m_b p_b + R_b h_b)`: the first moment of mass in base coordinates.
 pub fn potential_energy(sm: &mut SymModel, gravity: &Vector3<f64>) -> Id {
-    let pose: Vec<Transform<Sym>> = sm.pose.iter().map(Transform::from).collect();
+    let pose: Vec<Transform<Sym>> = sm.pose.clone();
     let (model, params) = (sm.model, sm.params);
     sm.g.scope(|| {
         generic::potential_energy(
@@ -34,11 +33,4 @@ pub fn potential_energy(sm: &mut SymModel, gravity: &Vector3<f64>) -> Id {
         )
     })
     .0
-}
-
-fn motion(m: &SymMotion) -> symdyn_algorithms::Motion<Sym> {
-    symdyn_algorithms::Motion {
-        angular: m.angular.map(Sym),
-        linear: m.linear.map(Sym),
-    }
 }

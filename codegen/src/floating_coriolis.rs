@@ -18,8 +18,8 @@ use crate::scalar::Sym;
 pub fn coriolis_matrix(sm: &mut SymModel) -> Vec<Id> {
     let (model, params) = (sm.model, sm.params);
     let qd = sm.qd.clone();
-    let vel: Vec<Motion<Sym>> = velocities(sm, &qd).iter().map(Motion::from).collect();
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let vel: Vec<Motion<Sym>> = velocities(sm, &qd);
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let mut c = vec![Sym(sm.g.zero()); model.nv() * model.nv()];
     sm.g.scope(|| {
         generic::coriolis_matrix::<Sym, Heap>(

@@ -7,11 +7,9 @@ use symdyn_model::{LinkFrame, Model};
 use symdyn_algorithms::{Heap, Placements, Scalar, Transform};
 
 use crate::expr::{Graph, Id};
-use crate::joint::SymJoint;
 use crate::params::InertialParams;
-use crate::scalar::{Sym, ids};
+use crate::scalar::Sym;
 use crate::signature::{Arg, Sizes};
-use crate::sym::SymTransform;
 
 /// A model lowered into an expression graph: joint variables, each body's
 /// transform relative to its parent and to the base.
@@ -21,7 +19,7 @@ pub struct SymModel<'m> {
     pub model: &'m Model,
     /// The graph every expression of this robot lives in.
     pub g: Graph,
-    /// Where the bodies' inertial parameters come from (see [`SymModel::inertia`]).
+    /// Where the bodies' inertial parameters come from (see [`SymModel::inertia_sym`]).
     pub params: InertialParams,
     /// `q[k]`, `k < nq`.
     pub q: Vec<Id>,
@@ -32,9 +30,9 @@ pub struct SymModel<'m> {
     /// `tau[k]`, `k < nv`.
     pub tau: Vec<Id>,
     /// Parent body → body `i` at `q`.
-    pub local: Vec<SymTransform>,
+    pub local: Vec<Transform<Sym>>,
     /// Base → body `i` at `q`.
-    pub pose: Vec<SymTransform>,
+    pub pose: Vec<Transform<Sym>>,
 }
 
 impl<'m> SymModel<'m> {
@@ -49,8 +47,7 @@ impl<'m> SymModel<'m> {
         let tau = (0..nv).map(|i| g.input(Arg::Tau.id(), i)).collect();
         let q_sym: Vec<Sym> = q.iter().map(|&x| Sym(x)).collect();
         let placements = g.scope(|| Placements::<Sym, Heap>::new(model, &q_sym));
-        let local = placements.local.iter().map(SymTransform::from).collect();
-        let pose = placements.pose.iter().map(SymTransform::from).collect();
+        let (local, pose) = (placements.local, placements.pose);
         Self {
             model,
             g,
@@ -75,30 +72,24 @@ impl<'m> SymModel<'m> {
         }
     }
 
-    /// The joint model of body `i`'s joint.
-    pub fn joint(&self, i: usize) -> SymJoint<'m> {
-        SymJoint::new(&self.model.joints[i])
-    }
-
     /// The placements as handles, for the generic algorithms.
     pub fn placements(&self) -> Placements<Sym, Heap> {
         Placements {
-            local: self.local.iter().map(Transform::from).collect(),
-            pose: self.pose.iter().map(Transform::from).collect(),
+            local: self.local.clone(),
+            pose: self.pose.clone(),
         }
     }
 
     /// Base → `link` pose.
-    pub fn link_pose(&mut self, link: &LinkFrame) -> SymTransform {
+    pub fn link_pose(&mut self, link: &LinkFrame) -> Transform<Sym> {
         let x = self.placements();
-        let t = self.g.scope(|| x.link_pose(link));
-        SymTransform::from(&t)
+        self.g.scope(|| x.link_pose(link))
     }
 
     /// Homogeneous base → `link` matrix, row-major 4×4.
     pub fn fk(&mut self, link: &LinkFrame) -> [[Id; 4]; 4] {
         let x = self.placements();
-        self.g.scope(|| x.fk(link)).map(ids)
+        self.g.scope(|| x.fk(link)).map(|row| row.map(|s| s.0))
     }
 
     /// Geometric Jacobian of `link` (rows vx vy vz wx wy wz, base axes, link
@@ -109,7 +100,7 @@ impl<'m> SymModel<'m> {
         self.g.scope(|| {
             let mut cols = vec![[Sym::zero(); 6]; model.nv()];
             x.jacobian(model, link, &mut cols);
-            cols.into_iter().map(ids).collect()
+            cols.into_iter().map(|c| c.map(|s| s.0)).collect()
         })
     }
 }

@@ -2,18 +2,20 @@
 //!
 //! Reads a robot [`Model`](symdyn_model::Model) and emits specialised,
 //! unrolled, allocation-free Rust for its kinematics and dynamics. It
-//! depends on `symdyn-model` alone, not on the runtime. The pipeline, one
-//! module per stage:
+//! depends on `symdyn-model` and `symdyn-algorithms`, not on the runtime.
+//! It writes no algorithm of its own: it runs `symdyn_algorithms`' (the
+//! ones the runtime runs on `f64`) on a symbolic scalar, whose arithmetic
+//! records the expression graph. The pipeline, one module per stage:
 //!
 //! - [`expr`]: the hash-consed expression graph (sharing, folding,
 //!   differentiation, operation counts);
-//! - [`sym`] (3-D vectors, matrices, transforms) and [`spatial`] (motion,
-//!   force, inertia, changes of frame): symbolic algebra mirroring the model's;
-//! - [`joint`]: symbolic joint models (configuration map, motion subspace);
-//!   [`params`]: the one accessor of the inertial parameters;
-//! - [`kinematics`], [`rnea`], [`crba`], [`christoffel`],
-//!   [`forward_dynamics`], [`energy`], [`centroidal`]: the robot's quantities
-//!   as expressions;
+//! - [`scalar`]: the graph's node handle as a `Scalar`, and the scope in which
+//!   its arithmetic appends to a graph; [`params`]: the one accessor of the
+//!   inertial parameters (constants or inputs);
+//! - [`kinematics`], [`rnea`], [`crba`], [`rnea_derivatives`],
+//!   [`forward_dynamics`], [`energy`], [`centroidal`], [`floating_coriolis`],
+//!   [`coriolis_composite`]: the generic algorithms run on handles;
+//!   [`christoffel`]: Γ by symbolic differentiation of `M`;
 //! - [`functions`]: the table of generated functions, each with its
 //!   [`signature`] and builder;
 //! - [`emit`]: expressions → Rust syntax trees; [`mod@generate`]: the whole
@@ -53,7 +55,6 @@ pub mod floating_coriolis;
 pub mod forward_dynamics;
 pub mod functions;
 pub mod generate;
-pub mod joint;
 pub mod kinematics;
 mod lanes;
 pub mod options;
@@ -63,8 +64,6 @@ pub mod rnea_derivatives;
 pub mod scalar;
 pub mod signature;
 pub mod sincos;
-pub mod spatial;
-pub mod sym;
 
 pub use builder::{BuildError, Builder};
 pub use error::{GenerateError, GenerateErrorKind, Remedy};

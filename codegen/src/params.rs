@@ -1,7 +1,7 @@
-//! The one accessor of the bodies' inertial parameters, [`SymModel::inertia`].
+//! The one accessor of the bodies' inertial parameters, [`SymModel::inertia_sym`].
 //!
 //! Every symbolic algorithm reads a body's mass, first moment and rotational
-//! inertia through it, never from the [`Model`](symdyn_model::Model) directly,
+//! inertia through it, never from the [`symdyn_model::Model`] directly,
 //! so whether those are constants folded into the code or inputs of the
 //! generated functions is decided here alone.
 //!
@@ -17,8 +17,6 @@ use symdyn_model::Model;
 
 use crate::kinematics::SymModel;
 use crate::scalar::Sym;
-use crate::spatial::SymInertia;
-use crate::sym::SymOps;
 
 /// Where the inertial parameters of the bodies come from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -37,40 +35,14 @@ pub use symdyn_model::params::{BASE_PARAM_THRESHOLD, BaseParams, model_params, p
 
 impl SymModel<'_> {
     /// The spatial inertia of body `i` as handles, for the generic
-    /// algorithms run inside [`crate::expr::Graph::scope`]; the same nodes in
-    /// the same order as [`SymModel::inertia`].
+    /// algorithms run inside [`crate::expr::Graph::scope`]; the model's constants,
+    /// or the `params` inputs `[10 i, 10 i + 10)`.
     pub fn inertia_sym(model: &Model, params: InertialParams, i: usize) -> Inertia<Sym> {
         match params {
             InertialParams::Constants => Inertia::constant(&model.joints[i].inertia),
             InertialParams::Inputs => Inertia::from_parameters(&core::array::from_fn(|k| {
                 Sym::input(Arg::Params.id(), 10 * i + k)
             })),
-        }
-    }
-
-    /// The spatial inertia of body `i` about its frame's origin.
-    pub fn inertia(&mut self, i: usize) -> SymInertia {
-        match self.params {
-            InertialParams::Constants => {
-                let inertia = &self.model.joints[i].inertia;
-                let g = &mut self.g;
-                SymInertia {
-                    mass: g.constant(inertia.mass),
-                    first_moment: g.v3c(&(inertia.com * inertia.mass)),
-                    rotational: g.m3c(&inertia.inertia_about_origin()),
-                }
-            }
-            InertialParams::Inputs => {
-                let g = &mut self.g;
-                let p: Vec<_> = (0..10)
-                    .map(|k| g.input(Arg::Params.id(), 10 * i + k))
-                    .collect();
-                SymInertia {
-                    mass: p[0],
-                    first_moment: [p[1], p[2], p[3]],
-                    rotational: [[p[4], p[5], p[7]], [p[5], p[6], p[8]], [p[7], p[8], p[9]]],
-                }
-            }
         }
     }
 }

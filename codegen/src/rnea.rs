@@ -11,30 +11,27 @@
 //! run on graph handles.
 
 use nalgebra::Vector3;
-use symdyn_algorithms::{Heap, Transform, rnea as generic};
+use symdyn_algorithms::{Heap, Motion, Transform, rnea as generic};
 
 use crate::expr::Id;
 use crate::kinematics::SymModel;
 use crate::scalar::Sym;
-use crate::spatial::SymMotion;
 
 fn syms(x: &[Id]) -> Vec<Sym> {
     x.iter().map(|&i| Sym(i)).collect()
 }
 
 /// Spatial velocity of every body frame, body coordinates.
-pub fn velocities(sm: &mut SymModel, qd: &[Id]) -> Vec<SymMotion> {
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+pub fn velocities(sm: &mut SymModel, qd: &[Id]) -> Vec<Motion<Sym>> {
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let (model, qd) = (sm.model, syms(qd));
-    let v =
-        sm.g.scope(|| generic::velocities::<Sym, Heap>(model, &local, &qd).v);
-    v.iter().map(SymMotion::from).collect()
+    sm.g.scope(|| generic::velocities::<Sym, Heap>(model, &local, &qd).v)
 }
 
 /// `τ = ID(q, q̇, q̈)` under `gravity`; pass zero ids for `q̇`/`q̈` to get
 /// gravity or bias forces.
 pub fn rnea(sm: &mut SymModel, qd: &[Id], qdd: &[Id], gravity: &Vector3<f64>) -> Vec<Id> {
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let (model, params) = (sm.model, sm.params);
     let (qd, qdd) = (syms(qd), syms(qdd));
     let mut tau = vec![Sym(sm.g.zero()); model.nv()];
@@ -54,7 +51,7 @@ pub fn rnea(sm: &mut SymModel, qd: &[Id], qdd: &[Id], gravity: &Vector3<f64>) ->
 
 /// Generalised momentum `p = M(q) q̇` in O(n).
 pub fn generalized_momentum(sm: &mut SymModel, qd: &[Id]) -> Vec<Id> {
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let (model, params) = (sm.model, sm.params);
     let qd = syms(qd);
     let mut p = vec![Sym(sm.g.zero()); model.nv()];

@@ -41,7 +41,7 @@ pub fn rnea_derivatives(
     qdd: &[Id],
     gravity: &Vector3<f64>,
 ) -> (Vec<Id>, Vec<Id>) {
-    let local: Vec<Transform<Sym>> = sm.local.iter().map(Transform::from).collect();
+    let local: Vec<Transform<Sym>> = sm.local.clone();
     let (model, params) = (sm.model, sm.params);
     let nv = model.nv();
     let syms = |x: &[Id]| x.iter().map(|&i| Sym(i)).collect::<Vec<_>>();

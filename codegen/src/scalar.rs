@@ -11,11 +11,9 @@
 use core::cell::RefCell;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-use symdyn_algorithms::{Force, Inertia, Motion, Scalar, Transform};
+use symdyn_algorithms::Scalar;
 
 use crate::expr::{Graph, Id};
-use crate::spatial::{SymForce, SymInertia, SymMotion};
-use crate::sym::SymTransform;
 
 thread_local! {
     static GRAPH: RefCell<Option<Graph>> = const { RefCell::new(None) };
@@ -106,70 +104,5 @@ impl Scalar for Sym {
     }
     fn is_structural_zero(self) -> bool {
         with(|g| g.value(self.0) == Some(0.0))
-    }
-}
-
-/// Handles of ids.
-pub fn syms<const N: usize>(ids: [Id; N]) -> [Sym; N] {
-    ids.map(Sym)
-}
-
-/// Ids of handles.
-pub fn ids<const N: usize>(s: [Sym; N]) -> [Id; N] {
-    s.map(|x| x.0)
-}
-
-impl From<&SymTransform> for Transform<Sym> {
-    fn from(t: &SymTransform) -> Self {
-        Transform {
-            r: t.r.map(syms),
-            p: syms(t.p),
-        }
-    }
-}
-
-impl From<&Transform<Sym>> for SymTransform {
-    fn from(t: &Transform<Sym>) -> Self {
-        SymTransform {
-            r: t.r.map(ids),
-            p: ids(t.p),
-        }
-    }
-}
-
-impl From<&SymInertia> for Inertia<Sym> {
-    fn from(c: &SymInertia) -> Self {
-        Inertia {
-            mass: Sym(c.mass),
-            first_moment: syms(c.first_moment),
-            rotational: c.rotational.map(syms),
-        }
-    }
-}
-
-impl From<&Motion<Sym>> for SymMotion {
-    fn from(m: &Motion<Sym>) -> Self {
-        SymMotion {
-            angular: ids(m.angular),
-            linear: ids(m.linear),
-        }
-    }
-}
-
-impl From<&Force<Sym>> for SymForce {
-    fn from(f: &Force<Sym>) -> Self {
-        SymForce {
-            angular: ids(f.angular),
-            linear: ids(f.linear),
-        }
-    }
-}
-
-impl From<&SymMotion> for Motion<Sym> {
-    fn from(m: &SymMotion) -> Self {
-        Motion {
-            angular: syms(m.angular),
-            linear: syms(m.linear),
-        }
     }
 }
