@@ -62,16 +62,25 @@ impl<S: Scalar, A: Arena> Placements<S, A> {
     /// link origin) into `cols`, one column per velocity coordinate: each
     /// supporting joint's motion columns in base axes, the linear part moved
     /// to the link origin. A mimic joint's column adds to its source's, times
-    /// the multiplier.
-    pub fn jacobian(&self, model: &Model, link: &LinkFrame, cols: &mut [[S; 6]]) {
-        let tip = self.link_pose(link).p;
+    /// the multiplier. Returns the link's pose, which it needs anyway.
+    pub fn jacobian(&self, model: &Model, link: &LinkFrame, cols: &mut [[S; 6]]) -> Transform<S> {
+        let tip_pose = self.link_pose(link);
+        let tip = tip_pose.p;
         for c in cols.iter_mut() {
             *c = [S::zero(); 6];
         }
-        let Some(b) = link.body else { return };
+        let Some(b) = link.body else { return tip_pose };
         let pose = self.pose.as_ref();
-        // Root to link (parents precede their children in the model).
-        for j in (0..=b).filter(|&j| model.supports(j, b)) {
+        // The supporting bodies, link to root, then walked root to link.
+        let mut path = A::buf(model.bodies(), 0usize);
+        let path = path.as_mut();
+        let (mut depth, mut cur) = (0, Some(b));
+        while let Some(j) = cur {
+            path[depth] = j;
+            depth += 1;
+            cur = model.joints[j].parent;
+        }
+        for &j in path[..depth].iter().rev() {
             let view = JointView::new(&model.joints[j]);
             let x = &pose[j];
             for c in 0..view.columns() {
@@ -91,5 +100,6 @@ impl<S: Scalar, A: Arena> Placements<S, A> {
                 }
             }
         }
+        tip_pose
     }
 }

@@ -103,9 +103,9 @@ pub fn fk_jacobian<const NQ: usize, const NV: usize>(
 ) -> (RigidTransform, SMatrix<f64, 6, NV>) {
     let x = placements::<NQ, NV>(model, q);
     let mut cols = [[0.0; 6]; NV];
-    x.jacobian(model, link, &mut cols);
+    let tip = x.jacobian(model, link, &mut cols);
     let jac = SMatrix::<f64, 6, NV>::from_fn(|r, c| cols[c][r]);
-    (x.link_pose(link).to_rigid(), jac)
+    (tip.to_rigid(), jac)
 }
 
 /// Inverse dynamics `τ = M(q) v̇ + C(q, v) v + g(q)` by recursive
