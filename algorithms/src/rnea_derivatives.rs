@@ -131,13 +131,16 @@ impl<S: Scalar> BodyInertia<'_, S> {
     }
 }
 
-/// The one child of body `b`, if it has exactly one.
-fn only_child(model: &Model, b: usize) -> Option<usize> {
-    let mut c = (0..model.bodies()).filter(|&c| model.joints[c].parent == Some(b));
-    match (c.next(), c.next()) {
-        (Some(only), None) => Some(only),
-        _ => None,
-    }
+/// The trunk of `root`: the root, then while the body has exactly one
+/// child, that child.
+fn trunk(model: &Model, root: usize) -> impl Iterator<Item = usize> + '_ {
+    core::iter::successors(Some(root), |&b| {
+        let mut c = (0..model.bodies()).filter(|&c| model.joints[c].parent == Some(b));
+        match (c.next(), c.next()) {
+            (Some(only), None) => Some(only),
+            _ => None,
+        }
+    })
 }
 
 /// The number of bodies of the longest trunk: the depths of
@@ -145,7 +148,7 @@ fn only_child(model: &Model, b: usize) -> Option<usize> {
 pub fn longest_trunk(model: &Model) -> usize {
     (0..model.bodies())
         .filter(|&r| model.joints[r].parent.is_none())
-        .map(|r| core::iter::successors(Some(r), |&b| only_child(model, b)).count())
+        .map(|r| trunk(model, r).count())
         .max()
         .unwrap_or(1)
 }
@@ -166,13 +169,7 @@ pub fn frames<S: Scalar, A: Arena>(
     let mut set_buf = A::buf(n, false);
     let (frame, base, set) = (frame_buf.as_mut(), base_buf.as_mut(), set_buf.as_mut());
     for root in (0..n).filter(|&i| parent(i).is_none()) {
-        let mut anchor = root;
-        for _ in 0..depth {
-            match only_child(model, anchor) {
-                Some(c) => anchor = c,
-                None => break,
-            }
-        }
+        let anchor = trunk(model, root).take(depth + 1).last().expect("the root");
         frame[anchor] = Transform::identity();
         set[anchor] = true;
         // Up the trunk: parent = child ∘ (parent → child)⁻¹.
@@ -303,10 +300,11 @@ pub fn rnea_derivatives<'m, S: Scalar, A: Arena>(
     let (frame, base) = (frame.as_ref(), base.as_ref());
     let views = |i: usize| JointView::new(&model.joints[i]);
     let columns = (0..n).map(|i| views(i).columns()).sum();
+    let z = Motion::zero();
     let zero_column = Column {
-        s: Motion::zero(),
-        dv: Motion::zero(),
-        da: Motion::zero(),
+        s: z,
+        dv: z,
+        da: z,
         coordinate: 0,
         factor: 0.0,
     };
@@ -328,28 +326,15 @@ pub fn rnea_derivatives<'m, S: Scalar, A: Arena>(
         };
         let pose = &frame[i];
         let k = view.columns();
-        // Every column's motion and rates before the first column's terms:
-        // the order a symbolic scalar records them in.
-        let local: [Motion<S>; 6] = core::array::from_fn(|c| {
-            if c < k {
-                view.model.column(c)
-            } else {
-                Motion::zero()
-            }
-        });
-        let mut rates = [(S::zero(), S::zero()); 6];
-        for (c, r) in rates.iter_mut().enumerate().take(k) {
-            let (coordinate, f) = view.driver(c);
-            let factor = S::constant(f);
-            *r = (factor * qd[coordinate], factor * qdd[coordinate]);
-        }
         let mut w = Motion::zero();
         let mut acc = a_p;
         let start = if i == 0 { 0 } else { span[i - 1].1 };
         span[i] = (start, start + k);
         for c in 0..k {
-            let (rate, rate2) = rates[c];
-            let s = pose.act_motion(&local[c]);
+            let (coordinate, factor) = view.driver(c);
+            let f = S::constant(factor);
+            let (rate, rate2) = (f * qd[coordinate], f * qdd[coordinate]);
+            let s = pose.act_motion(&view.model.column(c));
             let dv = v_p.cross(&s);
             let a_x_s = a_p.cross(&s);
             let v_x_dv = v_p.cross(&dv);
@@ -361,7 +346,6 @@ pub fn rnea_derivatives<'m, S: Scalar, A: Arena>(
             let dv_rate = dv.scale(rate);
             acc = acc.add(&s_rate2);
             acc = acc.add(&dv_rate);
-            let (coordinate, factor) = view.driver(c);
             cols[start + c] = Column {
                 s,
                 dv,
@@ -384,11 +368,10 @@ pub fn rnea_derivatives<'m, S: Scalar, A: Arena>(
         mut tau,
         mut mass_matrix,
     } = out;
-    for x in dq.iter_mut().chain(dqd.iter_mut()) {
-        *x = S::zero();
-    }
+    dq.fill(S::zero());
+    dqd.fill(S::zero());
     for x in tau.iter_mut().chain(mass_matrix.iter_mut()) {
-        x.iter_mut().for_each(|e| *e = S::zero());
+        x.fill(S::zero());
     }
     let mut put = |row: &Column<S>, col: &Column<S>, eq: S, eqd: S| {
         let k = S::constant(row.factor * col.factor);

@@ -1,20 +1,10 @@
 //! Symbolic analytical derivatives of inverse dynamics, `∂τ/∂q` and `∂τ/∂q̇`:
 //! the recursions of Carpentier & Mansard (RSS 2018),
 //! `symdyn_algorithms::rnea_derivatives` (whose module documentation
-//! derives them), run on graph handles.
-//!
-//! In a frame fixed at the configuration a change of `q_j` moves the subtree
-//! of `j` rigidly, so each entry of the derivative matrices is one or two
-//! pairings of a per-joint motion (`S_j`, `dV_j`, `dA_j`) with a per-subtree
-//! force; nothing is carried from frame to frame per entry, as forward-mode
-//! differentiation of the body-frame RNE must. The per-body work is larger
-//! (inertias in that frame and their rates), so which formulation is cheaper
-//! depends on the robot: [`crate::functions`] emits the one with fewer
-//! operations.
-//!
-//! Every joint contributes one motion per velocity column, so a floating
-//! base runs the same recursions with the free-flyer as a six-column root
-//! joint, `∂/∂q` in the tangent space of `integrate` (nv × nv).
+//! derives them), run on graph handles. Each entry is one or two pairings of
+//! a per-joint motion with a per-subtree force, where forward-mode
+//! differentiation of the body-frame RNE carries every entry from frame to
+//! frame; [`crate::functions`] emits whichever has fewer operations.
 
 use nalgebra::Vector3;
 use symdyn_algorithms::rnea_derivatives::{self as generic, Outputs};
