@@ -6,10 +6,19 @@
 //! code. Pinocchio's code generator works the same way, running its `rnea`
 //! on a symbolic scalar.
 //!
-//! The pipeline: a [`symdyn_model::Model`] → [`joint`] models and the
-//! [`spatial`] algebra over a scalar → the recursions ([`kinematics`],
-//! [`rnea`], [`crba`]). Per-body values live in an [`workspace::Arena`]:
-//! stack arrays for the allocation-free runtime, vectors for the generator.
+//! The pipeline: a [`symdyn_model::Model`] → [`joint`] models (one
+//! [`JointModel`] implementation per kind, with its [`configuration`] space)
+//! and the [`algebra`] and [`spatial`] algebra over a scalar → the
+//! recursions: [`kinematics`] (placements, poses, Jacobians), [`rnea`],
+//! [`crba`], [`rnea_derivatives`], [`forward_dynamics`] (the sparse `LᵀDL`
+//! solve), [`energy`], [`coriolis`] and [`centroidal`]. Per-body values live in
+//! an [`Arena`]: stack arrays for the allocation-free runtime, vectors for the
+//! generator.
+//!
+//! Choices only a symbolic scalar can make (which formulation folds to fewer
+//! operations) are parameters of the algorithm, chosen by the caller; the
+//! one question an algorithm asks its scalar is
+//! [`Scalar::is_structural_zero`], whose numeric answer never changes a result.
 //!
 //! ```
 //! use symdyn_algorithms::{Inertia, Placements, Stack, rnea};
