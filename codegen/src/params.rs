@@ -34,6 +34,13 @@ pub enum InertialParams {
 pub use symdyn_model::params::{BASE_PARAM_THRESHOLD, BaseParams, model_params, param_name};
 
 impl SymModel<'_> {
+    /// The spatial inertia of body `i` about its frame's origin, as handles
+    /// into this model's graph ([`Self::inertia_sym`] in a scope of it).
+    pub fn inertia(&mut self, i: usize) -> Inertia<Sym> {
+        let (model, params) = (self.model, self.params);
+        self.g.scope(|| Self::inertia_sym(model, params, i))
+    }
+
     /// The spatial inertia of body `i` as handles, for the generic
     /// algorithms run inside [`crate::expr::Graph::scope`]; the model's constants,
     /// or the `params` inputs `[10 i, 10 i + 10)`.

@@ -21,7 +21,7 @@ const TOTAL_MASS: FunctionDef = FunctionDef {
     // The builder: the masses through the one inertial-parameter accessor.
     build: |l, _tip| {
         let masses: Vec<_> = (0..l.sm.model.bodies())
-            .map(|b| l.sm.inertia(b).mass)
+            .map(|b| l.sm.inertia(b).mass.0)
             .collect();
         Ok(vec![l.sm.g.sum(masses)])
     },
