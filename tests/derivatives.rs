@@ -148,9 +148,13 @@ fn derivatives_match_central_differences() {
 }
 
 /// The generated `∂τ/∂q`, `∂τ/∂q̇` against the generic runtime's analytical
-/// derivatives (`rnea_derivatives`, a separate implementation over
-/// nalgebra), on the bundled robots and random trees without mimic joints.
-/// Both are exact up to rounding, so the bound is 1e-9 of the scale.
+/// derivatives (`rnea_derivatives`), on the bundled robots and random trees
+/// without mimic joints. Both run `symdyn_algorithms::rnea_derivatives`, the
+/// generated code in the formulation that folds to the fewest operations and
+/// the runtime in its fixed one (root frames), so this checks the scalar and
+/// that every formulation gives the same answer; the finite differences above
+/// are the independent oracle. Both are exact up to rounding, so the bound is
+/// 1e-9 of the scale.
 #[test]
 fn id_derivatives_match_the_generic_analytical_ones() {
     use symdyn::runtime::JointVector;
