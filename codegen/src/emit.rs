@@ -110,15 +110,10 @@ pub fn f64_lit(x: f64) -> TokenStream {
     if x < 0.0 { quote!(-#lit) } else { lit }
 }
 
-/// The source of the module's private `sincos` (see [`crate::sincos`]),
+/// The source of the module's private `sincos` ([`crate::sincos::SOURCE`]),
 /// emitted once when [`EmitOptions::fast_trig`] is on.
-pub fn sincos_source() -> String {
-    let src = include_str!("sincos.rs");
-    let start = src
-        .find("/// `(sin x, cos x)`")
-        .expect("sincos.rs has the function");
-    let end = src.find("#[cfg(test)]").unwrap_or(src.len());
-    src[start..end].replace("pub fn sincos", "fn sincos")
+pub fn sincos_source() -> &'static str {
+    crate::sincos::SOURCE
 }
 
 /// Where a value lives while a function is emitted.

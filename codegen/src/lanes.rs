@@ -14,8 +14,9 @@
 /// Lanes of the template as compiled in this crate.
 const LANES: usize = 4;
 
-// In a generated module, the scalar module's (`use super::*`).
-use crate::sincos::sincos_kernel;
+// In a generated module, the scalar module's (`use super::*`); here the
+// crate's copy of the same text (`crate::sincos::SOURCE`).
+use crate::sincos_kernel;
 
 impl V {
     fn sqrt(self) -> V {
@@ -233,7 +234,7 @@ mod tests {
             lanes[..chunk.len()].copy_from_slice(chunk);
             let (s, c) = sincos(V(lanes));
             for k in 0..LANES {
-                let (ws, wc) = crate::sincos::sincos(lanes[k]);
+                let (ws, wc) = crate::sincos(lanes[k]);
                 let same =
                     |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
                 assert!(

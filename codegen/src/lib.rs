@@ -65,6 +65,12 @@ pub mod scalar;
 pub mod signature;
 pub mod sincos;
 
+// The `sincos`, `sincos_kernel` and `sincos_outlined` that modules carry with
+// `fast_trig` on, compiled from the very text that is emitted
+// (`sincos::SOURCE`) and private here as there, so that the tests of `sincos`
+// and of the batch template (`lanes`) check what modules run.
+include!("sincos_kernel.rs");
+
 pub use builder::{BuildError, Builder};
 pub use error::{GenerateError, GenerateErrorKind, Remedy};
 pub use functions::{BaseParams, Function, FunctionDef, Lowering, Needs, Scope};
