@@ -1,23 +1,19 @@
 //! Regenerates the bundled robots' modules into OUT_DIR on every build in
 //! which a URDF (or the generator) changed.
 
-/// (URDF stem, tip links; empty = the single leaf).
-const ROBOTS: &[(&str, &[&str])] = &[
-    ("planar2r", &[]),
-    ("ur5e", &[]),
-    ("panda", &[]),
-    ("awkward", &["tip_left", "tip_right"]),
-    ("hobby5", &["tool"]),
-];
+// The robots and how each is compiled: the crate's own list (src/bundled.rs),
+// read here as a module of the build script.
+#[allow(dead_code)]
+#[path = "src/bundled.rs"]
+mod bundled;
 
 fn main() {
-    for (name, tips) in ROBOTS {
-        // The arms with the derivatives: the runtime's `linearize` (iLQR, MPC)
-        // runs on them. (awkward's would double its module, to 48 k lines.)
-        let mut builder = symdyn_codegen::Builder::new(format!("robots/{name}.urdf"))
-            .module_name(name)
-            .derivatives(matches!(*name, "planar2r" | "ur5e" | "panda"));
-        for tip in *tips {
+    for robot in bundled::BUNDLED.iter().filter(|r| r.compiled) {
+        let mut builder = symdyn_codegen::Builder::new(format!("robots/{}", robot.file))
+            .module_name(robot.name)
+            .floating_base(robot.floating)
+            .derivatives(robot.derivatives);
+        for tip in robot.tips {
             builder = builder.tip(tip);
         }
         if let Err(e) = builder.generate() {
@@ -51,19 +47,6 @@ fn main() {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
-    // The quadruped on a floating base (a free-flyer at the trunk), with the
-    // four feet as tips and the derivatives (about 6 s more CPU to compile:
-    // 9.4 s against 3.0 s for the module alone, BENCHMARKS.md).
-    let mut quadruped = symdyn_codegen::Builder::new("robots/quadruped.urdf")
-        .module_name("quadruped")
-        .floating_base(true)
-        .derivatives(true);
-    for foot in ["FR_foot", "FL_foot", "RR_foot", "RL_foot"] {
-        quadruped = quadruped.tip(foot);
-    }
-    if let Err(e) = quadruped.generate() {
-        eprintln!("error: {e}");
-        std::process::exit(1);
-    }
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src/bundled.rs");
 }

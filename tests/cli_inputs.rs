@@ -340,16 +340,46 @@ fn tips_are_named_or_unambiguous_in_every_command() {
     );
 }
 
+/// `ik --help` names every bundled robot (its text is built from the list);
+/// `generate` and `info` name at least every compiled one.
 #[test]
 fn help_lists_the_bundled_robots() {
     for cmd in ["generate", "info", "ik"] {
         let (o, _) = run(&[cmd, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         let help = stdout(&o);
-        for (name, _, _) in symdyn::generated::URDF_SOURCES {
-            assert!(help.contains(name), "{cmd} --help lacks {name}:\n{help}");
+        for robot in symdyn::generated::BUNDLED {
+            if cmd == "ik" || robot.compiled {
+                let name = robot.name;
+                assert!(help.contains(name), "{cmd} --help lacks {name}:\n{help}");
+            }
         }
     }
+}
+
+/// Every bundled robot loads by name (on a floating base where it has
+/// one), and a name that is not bundled is refused with the list.
+#[test]
+fn every_bundled_robot_loads_by_name() {
+    for robot in symdyn::generated::BUNDLED {
+        let mut args = vec!["info", "--robot", robot.name];
+        if robot.floating {
+            args.push("--floating-base");
+        }
+        let (o, _) = run(&args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let out = stdout(&o);
+        let first = out.lines().next().unwrap_or("");
+        assert!(
+            first.contains(robot.name) && first.contains(robot.file),
+            "{args:?}: {out}"
+        );
+    }
+    let names: Vec<&str> = symdyn::generated::BUNDLED.iter().map(|r| r.name).collect();
+    fails_with(
+        &["info", "--robot", "nosuch"],
+        &["unknown robot \"nosuch\"", &names.join(", ")],
+    );
 }
 
 /// Every failure exits 1, usage errors found by clap included; help and

@@ -2,10 +2,12 @@
 //!
 //! Kinematics and dynamics of symdyn's bundled robots, generated from the
 //! URDFs in `robots/` by `build.rs` on every `cargo build` that changes them.
-//! Each module (`planar2r`, `ur5e`, `panda`, `awkward`, `hobby5`, and the
-//! floating-base [`quadruped`]) is standalone code with the API of
-//! `symdyn-codegen`; each fixed-base robot also has a unit struct
-//! implementing the runtime's [`Kinematics`](symdyn_runtime::Kinematics),
+//! [`BUNDLED`] lists the robots, what is compiled of each and how; `build.rs`
+//! compiles from that list. Each module (`planar2r`, `ur5e`, `panda`,
+//! `awkward`, `hobby5`, and the floating-base [`quadruped`]; the humanoid is
+//! a URDF only) is standalone code with the API of `symdyn-codegen`; each
+//! fixed-base robot also has a unit struct implementing the runtime's
+//! [`Kinematics`](symdyn_runtime::Kinematics),
 //! [`Dynamics`](symdyn_runtime::Dynamics) and, for `planar2r`, `ur5e` and
 //! `panda`, which are generated with the derivatives
 //! (`Builder::derivatives(true)`, for `linearize` and iLQR),
@@ -94,36 +96,69 @@ pub mod quadruped {
     include!(concat!(env!("OUT_DIR"), "/quadruped.rs"));
 }
 
-/// The bundled URDF documents, by module name: `(name, file name, text)`.
-pub const URDF_SOURCES: [(&str, &str, &str); 6] = [
-    (
-        "planar2r",
-        "planar2r.urdf",
-        include_str!("../robots/planar2r.urdf"),
-    ),
-    ("ur5e", "ur5e.urdf", include_str!("../robots/ur5e.urdf")),
-    ("panda", "panda.urdf", include_str!("../robots/panda.urdf")),
-    (
-        "awkward",
-        "awkward.urdf",
-        include_str!("../robots/awkward.urdf"),
-    ),
-    (
-        "hobby5",
-        "hobby5.urdf",
-        include_str!("../robots/hobby5.urdf"),
-    ),
-    (
-        "quadruped",
-        "quadruped.urdf",
-        include_str!("../robots/quadruped.urdf"),
-    ),
-];
+mod bundled;
+pub use bundled::{BUNDLED, BundledRobot};
+
+/// The bundled robot `name` ([`BUNDLED`]).
+pub fn bundled(name: &str) -> Option<&'static BundledRobot> {
+    BUNDLED.iter().find(|r| r.name == name)
+}
 
 /// The URDF text of the bundled robot `name`, with its file name.
 pub fn bundled_urdf(name: &str) -> Option<(&'static str, &'static str)> {
-    URDF_SOURCES
-        .iter()
-        .find(|(n, _, _)| *n == name)
-        .map(|(_, f, t)| (*f, *t))
+    bundled(name).map(|r| (r.file, r.urdf))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every URDF in `robots/` is listed, by its file name, with its text.
+    #[test]
+    fn bundled_lists_every_urdf_of_the_robots_directory() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+        let mut files: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .filter(|f| f.ends_with(".urdf"))
+            .collect();
+        files.sort();
+        let mut listed: Vec<&str> = BUNDLED.iter().map(|r| r.file).collect();
+        listed.sort();
+        assert_eq!(files, listed);
+        for r in BUNDLED {
+            assert_eq!(r.file, format!("{}.urdf", r.name));
+            assert_eq!(r.urdf, std::fs::read_to_string(dir.join(r.file)).unwrap());
+            assert_eq!(bundled_urdf(r.name), Some((r.file, r.urdf)));
+        }
+        assert_eq!(bundled("nosuch"), None);
+    }
+
+    /// The compiled modules are the compiled entries, generated for their tips.
+    #[test]
+    fn the_modules_are_the_compiled_entries() {
+        let modules: [(&str, &[&str]); 6] = [
+            ("planar2r", &planar2r::TIP_LINKS),
+            ("ur5e", &ur5e::TIP_LINKS),
+            ("panda", &panda::TIP_LINKS),
+            ("awkward", &awkward::TIP_LINKS),
+            ("hobby5", &hobby5::TIP_LINKS),
+            ("quadruped", &quadruped::TIP_LINKS),
+        ];
+        let compiled: Vec<&str> = BUNDLED
+            .iter()
+            .filter(|r| r.compiled)
+            .map(|r| r.name)
+            .collect();
+        assert_eq!(compiled, modules.map(|m| m.0));
+        for (name, tips) in modules {
+            let r = bundled(name).unwrap();
+            if !r.tips.is_empty() {
+                assert_eq!(r.tips, tips, "{name}");
+            }
+            if let Some(tip) = r.default_tip {
+                assert!(tips.contains(&tip), "{name}: {tip}");
+            }
+        }
+    }
 }

@@ -426,15 +426,23 @@ fn every_file_loads_is_physical_and_matches_a_raw_urdf_walk() {
     check_against_raw::<6>(VENDOR_UR5E);
 }
 
+/// Every bundled URDF (symdyn-generated's list) and the fixture: a header
+/// comment citing the source of the numbers, or saying they are no vendor's.
 #[test]
 fn every_bundled_urdf_cites_its_source() {
-    for rel in [PLANAR2R, UR5E, PANDA, AWKWARD, VENDOR_UR5E] {
-        let text = std::fs::read_to_string(path(rel)).unwrap();
+    let fixture = std::fs::read_to_string(path(VENDOR_UR5E)).unwrap();
+    let files = symdyn_generated::BUNDLED
+        .iter()
+        .map(|r| (r.file, r.urdf))
+        .chain([(VENDOR_UR5E, fixture.as_str())]);
+    for (file, text) in files {
         let head = &text[..text.find("<robot").expect("a <robot> element")];
-        assert!(head.contains("<!--"), "{rel}: no header comment");
+        assert!(head.contains("<!--"), "{file}: no header comment");
         assert!(
-            head.contains("Source") || head.contains("taken from"),
-            "{rel}: the header comment must cite its source"
+            head.contains("Source")
+                || head.contains("taken from")
+                || head.contains("NOT A VENDOR'S MODEL"),
+            "{file}: the header comment must cite its source"
         );
     }
 }

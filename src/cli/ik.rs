@@ -46,8 +46,13 @@ enum SolverKind {
                         output) are in radians (metres for prismatic joints)."
 )]
 pub struct IkArgs {
-    /// A bundled robot: planar2r, ur5e, panda, awkward, hobby5, quadruped.
-    #[arg(long, conflicts_with = "urdf", required_unless_present = "urdf")]
+    // The help names every bundled robot, from the list.
+    #[arg(
+        long,
+        conflicts_with = "urdf",
+        required_unless_present = "urdf",
+        help = format!("A bundled robot: {}", super::bundled_names())
+    )]
     robot: Option<String>,
     /// A URDF file (any robot up to 16 DoF).
     #[arg(long)]

@@ -116,22 +116,26 @@ fn read_model(
 ) -> Result<Model, CliError> {
     match (robot, path) {
         (Some(name), None) => {
-            let (file, text) = symdyn::generated::bundled_urdf(name).ok_or_else(|| {
-                let names: Vec<&str> = symdyn::generated::URDF_SOURCES
-                    .iter()
-                    .map(|r| r.0)
-                    .collect();
+            let robot = symdyn::generated::bundled(name).ok_or_else(|| {
                 format!(
                     "unknown robot \"{name}\"; bundled robots are: {}",
-                    names.join(", ")
+                    bundled_names()
                 )
             })?;
-            Ok(Model::from_urdf_str_with_base(text, file, base)?)
+            Ok(Model::from_urdf_str_with_base(
+                robot.urdf, robot.file, base,
+            )?)
         }
         (None, Some(p)) => Ok(Model::from_urdf_file_with_base(p, base)?),
         (None, None) => Err("name a robot: --robot NAME or a URDF file".into()),
         (Some(_), Some(_)) => Err("give either --robot or a URDF file, not both".into()),
     }
+}
+
+/// The bundled robots' names, comma-separated, for help texts and errors.
+pub fn bundled_names() -> String {
+    let names: Vec<&str> = symdyn::generated::BUNDLED.iter().map(|r| r.name).collect();
+    names.join(", ")
 }
 
 /// Runs the parsed command line.

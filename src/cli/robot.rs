@@ -137,9 +137,13 @@ pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Sel
 }
 
 /// The tip a bundled robot uses when `--tip` is not given and it has several
-/// leaves: `tool` for hobby5 (its other leaf is the gripper jaw).
+/// leaves (hobby5's `tool`: its other leaf is the gripper jaw); none for a
+/// URDF file.
 pub fn default_tip(urdf: Option<&Path>, robot: &str) -> Option<&'static str> {
-    (urdf.is_none() && robot == "hobby5").then_some("tool")
+    if urdf.is_some() {
+        return None;
+    }
+    symdyn::generated::bundled(robot).and_then(|r| r.default_tip)
 }
 
 /// Parses a per-joint vector given on the command line.
