@@ -52,10 +52,24 @@ pub trait JointModel<S: Scalar> {
     fn joint_motion(&self, q: &[S], offset: f64) -> Transform<S>;
     /// Column `k` of `S`, child coordinates.
     fn column(&self, k: usize) -> Motion<S>;
-    /// `S v` for the joint's own velocity coordinates `v`.
-    fn motion(&self, v: &[S]) -> Motion<S>;
-    /// `Sᵀ f`.
-    fn transpose(&self, f: &Force<S>) -> JointValues<S>;
+    /// `S v` for the joint's own velocity coordinates `v` (by default column
+    /// by column; kinds with a sparse form override it).
+    fn motion(&self, v: &[S]) -> Motion<S> {
+        let mut m = self.column(0).scale(v[0]);
+        for (k, &vk) in v.iter().enumerate().take(self.nv()).skip(1) {
+            m = m.add(&self.column(k).scale(vk));
+        }
+        m
+    }
+    /// `Sᵀ f` (by default column by column).
+    fn transpose(&self, f: &Force<S>) -> JointValues<S> {
+        let mut t = JointValues::new(&[]);
+        for k in 0..self.nv() {
+            t.values[k] = self.column(k).dot(f);
+        }
+        t.len = self.nv();
+        t
+    }
     /// The body's acceleration `a = a_in + S q̈ + v × (S q̇)`, where `a_in`
     /// and `v_in` are the parent's acceleration and velocity, and `v` the
     /// body's, all in body coordinates; `s_qd = S q̇`, `s_qdd = S q̈`.
@@ -70,8 +84,11 @@ pub trait JointModel<S: Scalar> {
     /// `I S_k`: the force a unit acceleration of column `k` asks of inertia `c`.
     fn inertia_times_column(&self, c: &Inertia<S>, k: usize) -> Force<S>;
     /// The tangent map into `out` (`nq` entries): `d/dε integrate(q, ε v)`
-    /// at `ε = 0`, the configuration's rate for the velocity `v`.
-    fn tangent(&self, q: &[S], v: &[S], out: &mut [S]);
+    /// at `ε = 0`, the configuration's rate for the velocity `v` (by default
+    /// `v` itself, for Euclidean coordinates).
+    fn tangent(&self, _q: &[S], v: &[S], out: &mut [S]) {
+        out[..self.nv()].copy_from_slice(&v[..self.nv()]);
+    }
 }
 
 /// The rate of a quaternion `[u, s]` (child-frame rotation) for the body
@@ -213,12 +230,6 @@ impl<S: Scalar> JointModel<S> for Revolute {
             linear: vzero(),
         }
     }
-    fn motion(&self, v: &[S]) -> Motion<S> {
-        JointModel::<S>::column(self, 0).scale(v[0])
-    }
-    fn transpose(&self, f: &Force<S>) -> JointValues<S> {
-        JointValues::new(&[JointModel::<S>::column(self, 0).dot(f)])
-    }
     fn accelerate(
         &self,
         a_in: &Motion<S>,
@@ -236,9 +247,6 @@ impl<S: Scalar> JointModel<S> for Revolute {
             angular: mv(&c.rotational, &axis),
             linear: cross(&axis, &c.first_moment),
         }
-    }
-    fn tangent(&self, _q: &[S], v: &[S], out: &mut [S]) {
-        out[0] = v[0];
     }
 }
 
@@ -263,12 +271,6 @@ impl<S: Scalar> JointModel<S> for Prismatic {
             linear: vconst(&self.axis),
         }
     }
-    fn motion(&self, v: &[S]) -> Motion<S> {
-        JointModel::<S>::column(self, 0).scale(v[0])
-    }
-    fn transpose(&self, f: &Force<S>) -> JointValues<S> {
-        JointValues::new(&[JointModel::<S>::column(self, 0).dot(f)])
-    }
     fn accelerate(
         &self,
         a_in: &Motion<S>,
@@ -291,9 +293,6 @@ impl<S: Scalar> JointModel<S> for Prismatic {
             angular: cross(&c.first_moment, &axis),
             linear: vscale(c.mass, &axis),
         }
-    }
-    fn tangent(&self, _q: &[S], v: &[S], out: &mut [S]) {
-        out[0] = v[0];
     }
 }
 
