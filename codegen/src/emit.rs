@@ -14,6 +14,7 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::expr::{Angle, Graph, Id, Node, OpCount};
+use crate::functions::FormulationChoice;
 use crate::signature::{Arg, Dim, Sizes};
 
 /// A function to emit.
@@ -29,6 +30,9 @@ pub struct FnSpec {
     pub shape: Vec<Vec<Dim>>,
     /// Outputs, flattened row-major.
     pub outputs: Vec<Id>,
+    /// Where two formulations of the outputs were built, which was kept
+    /// (the `Formulation:` lines of `doc` are written from these).
+    pub formulations: Vec<FormulationChoice>,
 }
 
 /// Statements per part of a split function. What limits a large unrolled
@@ -88,17 +92,8 @@ pub struct FnStats {
     /// Number of `#[inline(never)]` parts (1 when not split).
     pub parts: usize,
     /// The formulations chosen by operation count where the generator built
-    /// two (the doc comment's `Formulation:` lines, without the prefix):
-    /// which was taken, its count and the other's.
-    pub formulations: Vec<String>,
-}
-
-/// The `Formulation:` lines of a doc comment.
-fn formulations(doc: &[String]) -> Vec<String> {
-    doc.iter()
-        .filter_map(|l| l.trim_start().strip_prefix("Formulation: "))
-        .map(str::to_string)
-        .collect()
+    /// two, in the order they were made.
+    pub formulations: Vec<FormulationChoice>,
 }
 
 /// An `f64` literal that round-trips exactly (shortest representation,
@@ -644,7 +639,7 @@ fn emit(
             ops,
             statements: stmts.len(),
             parts: 1,
-            formulations: formulations(&spec.doc),
+            formulations: spec.formulations.clone(),
         };
         return (vec![syn::Item::Fn(item)], stats);
     }
@@ -781,7 +776,7 @@ fn emit(
         ops,
         statements: stmts.len(),
         parts: n_chunks,
-        formulations: formulations(&spec.doc),
+        formulations: spec.formulations.clone(),
     };
     (parts, stats)
 }

@@ -825,6 +825,34 @@ fn build_forward_dynamics_with(l: &mut Lowering, tip: usize) -> Result<Vec<Id>, 
 /// The base parameters of a model (`symdyn_model::params::BaseParams`).
 pub use symdyn_model::params::BaseParams;
 
+/// Where the generator built two formulations of a function's outputs and
+/// kept the one with fewer operations ([`Lowering::cheaper`]): both, named
+/// for people, with their operation counts
+/// ([`OpCount::total`](crate::expr::OpCount::total)). Shown as `CHOSEN, N
+/// operations against M for OTHER.`, in the function's docs after
+/// `Formulation: ` and by `symdyn info`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FormulationChoice {
+    /// The formulation taken.
+    pub chosen: String,
+    /// Its operations.
+    pub chosen_ops: usize,
+    /// The formulation not taken.
+    pub other: String,
+    /// Its operations (at least `chosen_ops`).
+    pub other_ops: usize,
+}
+
+impl std::fmt::Display for FormulationChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}, {} operations against {} for {}.",
+            self.chosen, self.chosen_ops, self.other_ops, self.other
+        )
+    }
+}
+
 /// The state of one lowering: the graph, the options the builders need, and
 /// the quantities several functions share, each built on first use.
 #[derive(Clone)]
@@ -845,6 +873,7 @@ pub struct Lowering<'m> {
     regressor: Option<Vec<Id>>,
     base_params: Option<BaseParams>,
     notes: Vec<String>,
+    formulations: Vec<FormulationChoice>,
     coriolis_choice: Option<CoriolisChoice>,
 }
 
@@ -870,32 +899,42 @@ impl<'m> Lowering<'m> {
             regressor: None,
             base_params: None,
             notes: Vec::new(),
+            formulations: Vec::new(),
             coriolis_choice: None,
         }
     }
 
     /// Of two formulations of the same outputs, the one with fewer
-    /// operations (the first on a tie), noting the choice for the docs.
+    /// operations (the first on a tie), recording the choice
+    /// ([`take_formulations`](Self::take_formulations)).
     pub fn cheaper(&mut self, a: (&str, Vec<Id>), b: (&str, Vec<Id>)) -> Vec<Id> {
         let (ca, cb) = (
             self.sm.g.op_count(&a.1).total(),
             self.sm.g.op_count(&b.1).total(),
         );
-        let (chosen, other, c_chosen, c_other) = if ca <= cb {
+        let ((chosen, outputs), other, chosen_ops, other_ops) = if ca <= cb {
             (a, b.0, ca, cb)
         } else {
             (b, a.0, cb, ca)
         };
-        self.notes.push(format!(
-            " Formulation: {}, {c_chosen} operations against {c_other} for {other}.",
-            chosen.0
-        ));
-        chosen.1
+        self.formulations.push(FormulationChoice {
+            chosen: chosen.to_string(),
+            chosen_ops,
+            other: other.to_string(),
+            other_ops,
+        });
+        outputs
     }
 
     /// The notes of the builders since the last call (doc lines).
     pub fn take_notes(&mut self) -> Vec<String> {
         std::mem::take(&mut self.notes)
+    }
+
+    /// The choices of [`cheaper`](Self::cheaper) since the last call, in
+    /// the order they were made.
+    pub fn take_formulations(&mut self) -> Vec<FormulationChoice> {
+        std::mem::take(&mut self.formulations)
     }
 
     /// The cheaper Coriolis form for this robot ([`CoriolisForm::Auto`]):

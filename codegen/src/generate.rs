@@ -481,9 +481,13 @@ fn spec(
         .map(|line| line.replace("{suffix}", suffix).replace("{tip}", tip_doc))
         .collect();
     let outputs = (def.build)(lowering, tip)?;
+    let formulations = lowering.take_formulations();
     let notes = lowering.take_notes();
-    if !notes.is_empty() {
+    // The choices first, then the builders' notes (the order the builders
+    // record them in: a note closes a function's docs).
+    if !formulations.is_empty() || !notes.is_empty() {
         doc.push(String::new());
+        doc.extend(formulations.iter().map(|c| format!(" Formulation: {c}")));
         doc.extend(notes);
     }
     doc.push(String::new());
@@ -493,6 +497,7 @@ fn spec(
         args: def.args.to_vec(),
         shape: def.shape.iter().map(|s| s.to_vec()).collect(),
         outputs,
+        formulations,
     })
 }
 
@@ -926,6 +931,35 @@ mod tests {
                 .unwrap_err()
                 .contains("christoffel")
         );
+    }
+
+    #[test]
+    fn formulation_choices_are_data_and_the_docs_are_written_from_them() {
+        let model = Model::from_urdf_str(TWO, "two.urdf").unwrap();
+        let opts = Options {
+            derivatives: true,
+            ..Options::default()
+        };
+        let generated = generate(&model, &opts).unwrap();
+        let fd = generated
+            .functions
+            .iter()
+            .find(|f| f.name == "forward_dynamics_derivatives")
+            .unwrap();
+        assert_eq!(fd.formulations.len(), 1);
+        let c = &fd.formulations[0];
+        assert!(c.chosen_ops <= c.other_ops && c.chosen_ops == fd.ops.total());
+        assert!(
+            generated
+                .source
+                .contains(&format!("/// Formulation: {c}\n")),
+            "{c}"
+        );
+        for f in &generated.functions {
+            if !f.name.ends_with("_derivatives") {
+                assert!(f.formulations.is_empty(), "{}", f.name);
+            }
+        }
     }
 
     #[test]

@@ -73,7 +73,7 @@ include!("sincos_kernel.rs");
 
 pub use builder::{BuildError, Builder};
 pub use error::{GenerateError, GenerateErrorKind, Remedy};
-pub use functions::{BaseParams, Function, FunctionDef, Lowering, Needs, Scope};
+pub use functions::{BaseParams, FormulationChoice, Function, FunctionDef, Lowering, Needs, Scope};
 pub use generate::{
     CoriolisChoice, CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate,
     generate_with, lower, lower_with, sanitize_ident,

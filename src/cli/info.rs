@@ -143,8 +143,8 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
     }
     // Where the generator built two formulations and kept the cheaper.
     for f in &generated.functions {
-        for line in &f.formulations {
-            writeln!(o, "{}: {line}", f.name)?;
+        for choice in &f.formulations {
+            writeln!(o, "{}: {choice}", f.name)?;
         }
     }
     if let Some(c) = generated.coriolis {
