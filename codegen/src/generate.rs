@@ -565,12 +565,7 @@ pub fn generate_with(
         items.push(module.item(batched));
     }
 
-    let make_constants = if model.is_floating() {
-        floating_constants
-    } else {
-        constants
-    };
-    let mut constants = make_constants(
+    let mut constants = constants(
         model,
         &tips.iter().map(|t| t.link.as_str()).collect::<Vec<_>>(),
         &opts.gravity,
@@ -623,66 +618,48 @@ fn f64_array(values: impl Iterator<Item = f64>) -> TokenStream {
     quote!([#(#items),*])
 }
 
+/// The module's constants: its sizes (`DOF` on a fixed base; `NQ`, `NV` and
+/// `JOINTS` on a floating one, with `TOTAL_MASS`), the joints' names and
+/// limits (the URDF's moving joints, the free-flyer not counted), gravity,
+/// the tips and the mimic table.
 fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
-    let n = Literal::usize_unsuffixed(model.dof());
-    let names: Vec<Literal> = model
-        .independent_joints()
-        .map(|j| Literal::string(&j.name))
-        .collect();
-    let kinds: Vec<Literal> = model
-        .independent_joints()
-        .map(|j| Literal::string(j.kind.as_str()))
-        .collect();
-    let q_min = f64_array(model.independent_joints().map(|j| j.lower));
-    let q_max = f64_array(model.independent_joints().map(|j| j.upper));
-    let vel = f64_array(model.independent_joints().map(|j| j.velocity_limit));
-    let eff = f64_array(model.independent_joints().map(|j| j.effort_limit));
-    let mimic = mimic_table(model);
-    let grav = f64_array(gravity.iter().copied());
-    let robot = Literal::string(&model.name);
-    let tip_lits: Vec<Literal> = tips.iter().map(|t| Literal::string(t)).collect();
-    let ntips = Literal::usize_unsuffixed(tips.len());
-    let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery)]);
-    quote! {
-        /// The URDF robot name.
-        pub const ROBOT_NAME: &str = #robot;
-        /// Degrees of freedom: the number of moving joints.
-        pub const DOF: usize = #n;
-        /// Joint names in model order (depth-first from the root, URDF child order).
-        pub const JOINT_NAMES: [&str; DOF] = [#(#names),*];
-        /// Joint types (`revolute`, `continuous`, `prismatic`).
-        pub const JOINT_TYPES: [&str; DOF] = [#(#kinds),*];
-        /// Lower position limits; `-INFINITY` where unbounded.
-        #lints
-        pub const Q_MIN: [f64; DOF] = #q_min;
-        /// Upper position limits; `INFINITY` where unbounded.
-        #lints
-        pub const Q_MAX: [f64; DOF] = #q_max;
-        /// Velocity limits from the URDF; `INFINITY` where not given.
-        #lints
-        pub const VELOCITY_LIMIT: [f64; DOF] = #vel;
-        /// Effort limits from the URDF; `INFINITY` where not given.
-        #lints
-        pub const EFFORT_LIMIT: [f64; DOF] = #eff;
-        /// Gravity the dynamics were generated for, base frame, m/s².
-        #lints
-        pub const GRAVITY: [f64; 3] = #grav;
-        /// Tip links: `fk`/`jacobian` are for the first.
-        pub const TIP_LINKS: [&str; #ntips] = [#(#tip_lits),*];
-        #mimic
-    }
-}
-
-/// The constants of a floating-base module: `NQ`, `NV`, and the joints'
-/// (the URDF's moving joints, without the free-flyer) names and limits.
-fn floating_constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
+    let floating = model.is_floating();
     let joints: Vec<&symdyn_model::Joint> = model
         .independent_joints()
         .filter(|j| j.kind != symdyn_model::JointKind::FreeFlyer)
         .collect();
-    let nq = Literal::usize_unsuffixed(model.nq());
-    let nv = Literal::usize_unsuffixed(model.nv());
-    let nj = Literal::usize_unsuffixed(joints.len());
+    let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery)]);
+    // The length of the joint arrays, what the limits are of, the frame of
+    // gravity, and what comes only with a floating base.
+    let (sizes, len, of, frame, mass) = if floating {
+        let nq = Literal::usize_unsuffixed(model.nq());
+        let nv = Literal::usize_unsuffixed(model.nv());
+        let nj = Literal::usize_unsuffixed(joints.len());
+        let mass = f64_lit(model.total_mass());
+        let sizes = quote! {
+            /// Length of the configuration `q`: `[x y z, qx qy qz qw]` of the base (world
+            /// frame, unit quaternion), then one coordinate per joint.
+            pub const NQ: usize = #nq;
+            /// Length of velocities, accelerations and generalised forces: the base's
+            /// spatial velocity in the base frame `[vx vy vz, wx wy wz]`, then the joints'.
+            pub const NV: usize = #nv;
+            /// Joints with a coordinate of their own (the base not counted): `q[7 + k]`, `v[6 + k]`.
+            pub const JOINTS: usize = #nj;
+        };
+        let mass = quote! {
+            /// Total mass, kg.
+            #lints
+            pub const TOTAL_MASS: f64 = #mass;
+        };
+        (sizes, quote!(JOINTS), " of the joints", "world", mass)
+    } else {
+        let n = Literal::usize_unsuffixed(model.dof());
+        let sizes = quote! {
+            /// Degrees of freedom: the number of moving joints.
+            pub const DOF: usize = #n;
+        };
+        (sizes, quote!(DOF), "", "base", TokenStream::new())
+    };
     let names: Vec<Literal> = joints.iter().map(|j| Literal::string(&j.name)).collect();
     let kinds: Vec<Literal> = joints
         .iter()
@@ -692,44 +669,36 @@ fn floating_constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> Token
     let q_max = f64_array(joints.iter().map(|j| j.upper));
     let vel = f64_array(joints.iter().map(|j| j.velocity_limit));
     let eff = f64_array(joints.iter().map(|j| j.effort_limit));
+    let q_min_doc = format!(" Lower position limits{of}; `-INFINITY` where unbounded.");
+    let q_max_doc = format!(" Upper position limits{of}; `INFINITY` where unbounded.");
+    let gravity_doc = format!(" Gravity the dynamics were generated for, {frame} frame, m/s².");
     let mimic = mimic_table(model);
     let grav = f64_array(gravity.iter().copied());
     let robot = Literal::string(&model.name);
-    let mass = f64_lit(model.total_mass());
     let tip_lits: Vec<Literal> = tips.iter().map(|t| Literal::string(t)).collect();
     let ntips = Literal::usize_unsuffixed(tips.len());
-    let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery)]);
     quote! {
         /// The URDF robot name.
         pub const ROBOT_NAME: &str = #robot;
-        /// Length of the configuration `q`: `[x y z, qx qy qz qw]` of the base (world
-        /// frame, unit quaternion), then one coordinate per joint.
-        pub const NQ: usize = #nq;
-        /// Length of velocities, accelerations and generalised forces: the base's
-        /// spatial velocity in the base frame `[vx vy vz, wx wy wz]`, then the joints'.
-        pub const NV: usize = #nv;
-        /// Joints with a coordinate of their own (the base not counted): `q[7 + k]`, `v[6 + k]`.
-        pub const JOINTS: usize = #nj;
+        #sizes
         /// Joint names in model order (depth-first from the root, URDF child order).
-        pub const JOINT_NAMES: [&str; JOINTS] = [#(#names),*];
+        pub const JOINT_NAMES: [&str; #len] = [#(#names),*];
         /// Joint types (`revolute`, `continuous`, `prismatic`).
-        pub const JOINT_TYPES: [&str; JOINTS] = [#(#kinds),*];
-        /// Lower position limits of the joints; `-INFINITY` where unbounded.
+        pub const JOINT_TYPES: [&str; #len] = [#(#kinds),*];
+        #[doc = #q_min_doc]
         #lints
-        pub const Q_MIN: [f64; JOINTS] = #q_min;
-        /// Upper position limits of the joints; `INFINITY` where unbounded.
+        pub const Q_MIN: [f64; #len] = #q_min;
+        #[doc = #q_max_doc]
         #lints
-        pub const Q_MAX: [f64; JOINTS] = #q_max;
+        pub const Q_MAX: [f64; #len] = #q_max;
         /// Velocity limits from the URDF; `INFINITY` where not given.
         #lints
-        pub const VELOCITY_LIMIT: [f64; JOINTS] = #vel;
+        pub const VELOCITY_LIMIT: [f64; #len] = #vel;
         /// Effort limits from the URDF; `INFINITY` where not given.
         #lints
-        pub const EFFORT_LIMIT: [f64; JOINTS] = #eff;
-        /// Total mass, kg.
-        #lints
-        pub const TOTAL_MASS: f64 = #mass;
-        /// Gravity the dynamics were generated for, world frame, m/s².
+        pub const EFFORT_LIMIT: [f64; #len] = #eff;
+        #mass
+        #[doc = #gravity_doc]
         #lints
         pub const GRAVITY: [f64; 3] = #grav;
         /// Tip links: `fk`/`jacobian` are for the first.
