@@ -453,3 +453,129 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         Ok(out)
     }
 }
+
+/// How the error of a regulation run settled ([`settling`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settling {
+    /// The settling time: the last time the error was more than the band
+    /// away from its final value. `None` when it has not settled by the end,
+    /// or the run is unstable.
+    pub time: Option<f64>,
+    /// The largest error of the run.
+    pub peak: f64,
+    /// The error grew instead of decaying, or it never settled while the
+    /// torque limits cut most commands (a limit cycle).
+    pub unstable: bool,
+}
+
+/// What [`settling`] judges a run by.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SettlingCriteria {
+    /// The band about the final error within which the error has settled
+    /// (for example 1 % of the initial offset).
+    pub band: f64,
+    /// The closed loop's natural frequency ω, 1/s. The error has settled
+    /// when it stayed in the band for five time constants (5/ω) and the arm
+    /// has come to rest, `|q̇|∞ ≤ ω · band`: the speed of an error one band
+    /// wide decaying at rate ω.
+    pub omega: f64,
+    /// The largest error expected: the larger of the initial offset and the
+    /// predicted steady-state error. A peak above twice this is growth.
+    pub expected: f64,
+}
+
+/// Judges a regulation run from its `(t, |e|∞)` samples `history`, its
+/// final `|e|∞` and `|q̇|∞`, and the number of samples in which a torque
+/// limit was active. It is unstable when the error grew (above twice
+/// [`SettlingCriteria::expected`]), or when, in a run long enough to settle
+/// (5/ω), it never settled while the limits cut the command in most
+/// samples; a shorter run is all initial transient.
+pub fn settling(
+    history: &[(f64, f64)],
+    final_error: f64,
+    final_rate: f64,
+    saturated: usize,
+    criteria: &SettlingCriteria,
+) -> Settling {
+    let SettlingCriteria {
+        band,
+        omega,
+        expected,
+    } = *criteria;
+    let peak = history.iter().map(|h| h.1).fold(0.0, f64::max);
+    let last_out = history
+        .iter()
+        .rev()
+        .find(|(_, e)| (e - final_error).abs() > band)
+        .map_or(0.0, |(t, _)| *t);
+    let end = history.last().map_or(0.0, |h| h.0);
+    let at_rest = end - last_out >= 5.0 / omega && final_rate <= omega * band;
+    let grew = peak.is_nan() || peak > 2.0 * expected;
+    let cycling = end >= 5.0 / omega && 2 * saturated > history.len() && !at_rest;
+    let unstable = grew || cycling;
+    Settling {
+        time: (!unstable && at_rest).then_some(last_out),
+        peak,
+        unstable,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `|e|∞ = e0 exp(−ω t)` sampled every `dt` for `duration`.
+    fn decay(e0: f64, omega: f64, dt: f64, duration: f64) -> Vec<(f64, f64)> {
+        let n = (duration / dt).round() as usize;
+        (0..=n)
+            .map(|k| {
+                let t = k as f64 * dt;
+                (t, e0 * (-omega * t).exp())
+            })
+            .collect()
+    }
+
+    const CRITERIA: SettlingCriteria = SettlingCriteria {
+        band: 0.001,
+        omega: 10.0,
+        expected: 0.1,
+    };
+
+    #[test]
+    fn a_decaying_error_settles_when_it_enters_the_band() {
+        let h = decay(0.1, 10.0, 1e-3, 2.0);
+        let end = h.last().unwrap().1;
+        let s = settling(&h, end, 0.0, 0, &CRITERIA);
+        assert!(!s.unstable);
+        assert_eq!(s.peak, 0.1);
+        // 0.1 e^(−10 t) − end = 0.001 at t = ln(100)/10 = 0.4605 s (end ≈ 2e-10).
+        let t = s.time.unwrap();
+        assert!((t - 100f64.ln() / 10.0).abs() < 2e-3, "{t}");
+    }
+
+    #[test]
+    fn not_settled_runs_say_why() {
+        // Too short to stay in the band for 5/ω = 0.5 s.
+        let h = decay(0.1, 10.0, 1e-3, 0.6);
+        let end = h.last().unwrap().1;
+        let s = settling(&h, end, 0.0, 0, &CRITERIA);
+        assert_eq!((s.time, s.unstable), (None, false));
+        // Still moving at the end.
+        let h = decay(0.1, 10.0, 1e-3, 2.0);
+        let s = settling(&h, h.last().unwrap().1, 1.0, 0, &CRITERIA);
+        assert_eq!((s.time, s.unstable), (None, false));
+        // Growing past twice the expected error.
+        let grown: Vec<(f64, f64)> = h.iter().map(|&(t, e)| (t, 0.1 / e * 1e-3)).collect();
+        let s = settling(&grown, grown.last().unwrap().1, 0.0, 0, &CRITERIA);
+        assert!(s.unstable && s.time.is_none());
+        // A limit cycle: never settled, the limit active in most samples.
+        let cycle: Vec<(f64, f64)> = (0..2000)
+            .map(|k| (k as f64 * 1e-3, 0.05 + 0.04 * (k as f64 * 0.05).sin()))
+            .collect();
+        let s = settling(&cycle, cycle.last().unwrap().1, 0.5, 1500, &CRITERIA);
+        assert!(s.unstable);
+        // The same run with the limits mostly off is merely not settled.
+        let s = settling(&cycle, cycle.last().unwrap().1, 0.5, 500, &CRITERIA);
+        assert_eq!((s.time, s.unstable), (None, false));
+    }
+}

@@ -17,9 +17,10 @@ use std::path::PathBuf;
 use clap::Args;
 use symdyn::generated::{Panda, Ur5e};
 use symdyn::runtime::control::{
-    JointTarget, ScaledGravity, WithPayload, predicted_steady_state_error,
+    JointTarget, ScaledGravity, WithPayload, computed_torque_steady_state_error,
+    predicted_steady_state_error,
 };
-use symdyn::runtime::simulate::{SimConfig, Simulator, State};
+use symdyn::runtime::simulate::{SettlingCriteria, SimConfig, Simulator, State, settling};
 use symdyn::runtime::{Dynamics, JointVector};
 
 use super::CliError;
@@ -331,15 +332,13 @@ where
         ControllerKind::Pd => predicted_steady_state_error(&setup.gains.pd.kp, &g_true, &g_model),
         ControllerKind::Pid => JointVector::zeros(),
         // At rest M̂ Kp e + ĝ = g, so e = Kp⁻¹ M̂⁻¹ (g − ĝ).
-        ControllerKind::Ct => rig
-            .model
-            .mass_matrix(&setup.hold)
-            .cholesky()
-            .map(|c| {
-                c.solve(&(g_true - g_model))
-                    .component_div(&setup.gains.ct.kp)
-            })
-            .unwrap_or_else(|| JointVector::repeat(f64::NAN)),
+        ControllerKind::Ct => computed_torque_steady_state_error(
+            &rig.model.mass_matrix(&setup.hold),
+            &setup.gains.ct.kp,
+            &g_true,
+            &g_model,
+        )
+        .unwrap_or_else(|| JointVector::repeat(f64::NAN)),
     }
 }
 
@@ -429,39 +428,27 @@ impl<const N: usize> Outcome<N> {
         let e_final = setup.hold - trace.end.q;
         let ef = e_final.amax();
         let qd_final = trace.end.qd.amax();
-        let peak = trace.history.iter().map(|h| h.1).fold(0.0, f64::max);
-
-        // Settling: the last time |e|∞ was more than 1 % of the initial
-        // offset away from its final value. The error has settled when it
-        // then stayed within that band for at least five time constants
-        // (5/ω) and the arm has come to rest (|q̇|∞ ≤ ω · band, the speed
-        // of an error one band wide decaying at rate ω).
-        let band = 0.01 * a.offset.abs().max(1e-12);
-        let last_out = trace
-            .history
-            .iter()
-            .rev()
-            .find(|(_, e)| (e - ef).abs() > band)
-            .map_or(0.0, |(t, _)| *t);
-        let end = trace.history.last().map_or(0.0, |h| h.0);
-        let at_rest = end - last_out >= 5.0 / a.omega && qd_final <= a.omega * band;
-        // Unstable: the error grew (to more than twice the larger of the
-        // offset and the prediction), or, in a run long enough to settle
-        // (5/ω), it never settled while the torque limits cut the command in
-        // most samples (a limit cycle; a short run is all initial transient).
-        let grew = peak.is_nan() || peak > 2.0 * a.offset.abs().max(predicted.amax());
-        let cycling = end >= 5.0 / a.omega && 2 * trace.saturated > trace.history.len() && !at_rest;
-        let unstable = grew || cycling;
-        let settled = !unstable && at_rest;
+        // Settled: within 1 % of the initial offset of its final value.
+        let judged = settling(
+            &trace.history,
+            ef,
+            qd_final,
+            trace.saturated,
+            &SettlingCriteria {
+                band: 0.01 * a.offset.abs().max(1e-12),
+                omega: a.omega,
+                expected: a.offset.abs().max(predicted.amax()),
+            },
+        );
         Self {
             label: experiment.label(a),
             key: experiment.key(),
             e_final,
             predicted,
             qd_final,
-            settle: settled.then_some(last_out),
-            peak,
-            unstable,
+            settle: judged.time,
+            peak: judged.peak,
+            unstable: judged.unstable,
             history: trace.history,
             saturated: trace.saturated,
         }

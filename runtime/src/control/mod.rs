@@ -187,3 +187,47 @@ pub fn predicted_steady_state_error<const N: usize>(
 ) -> JointVector<N> {
     (g_true - g_model).component_div(kp)
 }
+
+/// The steady-state error that computed torque with imperfect gravity
+/// settles at, to first order: at rest `M̂ Kp e + ĝ = g`, so
+/// `e = Kp⁻¹ M̂⁻¹ (g − ĝ)` (element-wise `Kp`, `M̂` the model's mass matrix
+/// at the target). `None` when `M̂` is not positive definite.
+pub fn computed_torque_steady_state_error<const N: usize>(
+    m_model: &JointMatrix<N>,
+    kp: &JointVector<N>,
+    g_true: &JointVector<N>,
+    g_model: &JointVector<N>,
+) -> Option<JointVector<N>> {
+    m_model
+        .cholesky()
+        .map(|c| c.solve(&(g_true - g_model)).component_div(kp))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn computed_torque_settles_where_the_gravity_error_is_balanced() {
+        let m = JointMatrix::<2>::new(2.0, 0.5, 0.5, 1.0);
+        let kp = JointVector::<2>::new(400.0, 100.0);
+        let (g, g_hat) = (
+            JointVector::<2>::new(10.0, 3.0),
+            JointVector::<2>::new(9.0, 3.5),
+        );
+        let e = computed_torque_steady_state_error(&m, &kp, &g, &g_hat).unwrap();
+        // The balance it is derived from: M̂ Kp e = g − ĝ.
+        let r = m * e.component_mul(&kp) - (g - g_hat);
+        assert!(r.amax() < 1e-12, "{r}");
+        // Exact gravity: no error. No positive-definite mass matrix: no prediction.
+        assert_eq!(
+            computed_torque_steady_state_error(&m, &kp, &g, &g),
+            Some(JointVector::zeros())
+        );
+        let singular = JointMatrix::<2>::new(1.0, 1.0, 1.0, 1.0);
+        assert_eq!(
+            computed_torque_steady_state_error(&singular, &kp, &g, &g_hat),
+            None
+        );
+    }
+}
