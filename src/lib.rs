@@ -12,6 +12,13 @@
 //!   and the [`Builder`](codegen::Builder) for `build.rs`;
 //! - [`generated`] (`symdyn-generated`): the bundled robots' generated modules.
 //!
+//! ## Features
+//!
+//! - `cli` (default): the `symdyn` binary and the crates only it uses (clap,
+//!   plotters, csv, serde_json, ...). A library depending on this facade
+//!   takes it with `default-features = false`; the library is the same.
+//! - `rayon` (in `cli`): the runtime's `batch::par_eval`.
+//!
 //! ```
 //! use symdyn::generated::{ur5e, Ur5e};
 //! use symdyn::runtime::{Dynamics, Kinematics};
