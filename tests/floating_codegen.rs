@@ -1,4 +1,4 @@
-//! The generator's floating-base expressions (`Options::floating_base`) on
+//! The generator's floating-base expressions (a model loaded with `Base::Floating`) on
 //! random floating trees (chains and trees of 1..=6 joints: revolute,
 //! continuous, prismatic, fixed joints merged, rotated inertias; every tip),
 //! interpreted numerically and compared with the generic floating-base
@@ -16,7 +16,7 @@
 use nalgebra::{SMatrix, SVector, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_codegen::{GenerateErrorKind, Lowered, Options, generate, lower};
+use symdyn_codegen::{CoriolisForm, GenerateErrorKind, Lowered, Options, generate, lower};
 use symdyn_runtime::Base;
 use symdyn_runtime::Model;
 use symdyn_runtime::dispatch_floating;
@@ -41,7 +41,6 @@ fn row_major<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Vec<f64>
 fn opts() -> Options {
     Options {
         tips: vec!["all".into()],
-        floating_base: true,
         ..Options::default()
     }
 }
@@ -227,19 +226,33 @@ fn floating_base_signatures_use_nq_and_nv() {
     assert!(!fk.contains(" if "), "branch-free");
 }
 
+/// The model decides the base: the same options give a fixed-base module
+/// for a fixed model and a floating-base one for a floating model, and what
+/// a floating base cannot take (the parameters, the Christoffel and
+/// momentum forms of `C`) is refused with the option named.
 #[test]
-fn floating_base_option_and_model_must_agree() {
+fn the_model_decides_the_base() {
     let urdf = random_urdf(&mut rng(4), &RandomRobotSpec::chain(2));
     let fixed = Model::from_urdf_str(&urdf, "r.urdf").unwrap();
-    let e = lower(&fixed, &opts()).err().unwrap();
-    assert_eq!(e.kind, GenerateErrorKind::Unsupported);
-    assert!(
-        e.to_string().contains("r.urdf") && e.to_string().contains("Base::Floating"),
-        "{e}"
-    );
     let floating = Model::from_urdf_str_with_base(&urdf, "r.urdf", Base::Floating).unwrap();
-    let e = lower(&floating, &Options::default()).err().unwrap();
-    assert_eq!(e.kind, GenerateErrorKind::Unsupported);
+    let names = |model: &Model, opts: &Options| -> Vec<String> {
+        lower(model, opts)
+            .unwrap()
+            .specs
+            .iter()
+            .map(|s| s.name.clone())
+            .collect()
+    };
+    let on_fixed = names(&fixed, &opts());
+    let on_floating = names(&floating, &opts());
+    assert!(on_fixed.iter().any(|n| n == "christoffel"));
+    assert!(!on_fixed.iter().any(|n| n == "centroidal_momentum_matrix"));
+    assert!(!on_floating.iter().any(|n| n == "christoffel"));
+    assert!(
+        on_floating
+            .iter()
+            .any(|n| n == "centroidal_momentum_matrix")
+    );
     let e = lower(
         &floating,
         &Options {
@@ -254,15 +267,35 @@ fn floating_base_option_and_model_must_agree() {
         e.to_string().contains("parameters") && e.to_string().contains("derivatives do work"),
         "{e}"
     );
-    // The derivatives are accepted.
-    lower(
-        &floating,
-        &Options {
+    for form in [CoriolisForm::Christoffel, CoriolisForm::Momentum] {
+        let e = lower(
+            &floating,
+            &Options {
+                coriolis: form,
+                ..opts()
+            },
+        )
+        .err()
+        .unwrap();
+        assert_eq!(e.kind, GenerateErrorKind::Unsupported);
+        assert!(
+            e.to_string().contains("r.urdf") && e.to_string().contains("Options::coriolis"),
+            "{e}"
+        );
+    }
+    // The derivatives and the composite form are accepted.
+    for opts in [
+        Options {
             derivatives: true,
             ..opts()
         },
-    )
-    .unwrap();
+        Options {
+            coriolis: CoriolisForm::Composite,
+            ..opts()
+        },
+    ] {
+        lower(&floating, &opts).unwrap();
+    }
 }
 
 /// Both formulations of the floating-base Coriolis matrix, body by body

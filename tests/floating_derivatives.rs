@@ -1,5 +1,5 @@
-//! Floating-base derivatives (`Options::floating_base` with
-//! `Options::derivatives`): every generated derivative against central finite
+//! Floating-base derivatives (`Options::derivatives` on a model loaded with
+//! `Base::Floating`): every generated derivative against central finite
 //! differences of the generated function it differentiates, the
 //! configuration moved through `free_flyer::integrate` (the tangent-space
 //! convention: column `j` = `d/dε f(integrate(q, ε e_j))`); the generated
@@ -91,7 +91,6 @@ fn euclid_fd(f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64], h: f64) -> Vec<f64> {
 fn opts() -> Options {
     Options {
         tips: vec!["all".into()],
-        floating_base: true,
         derivatives: true,
         ..Options::default()
     }

@@ -261,7 +261,6 @@ fn floating_humanoid_expressions_match_the_generic_reference() {
     assert_eq!((m.nq(), m.nv()), (HQ, HV));
     let opts = Options {
         tips: vec!["all".into()],
-        floating_base: true,
         ..Options::default()
     };
     let lowered = lower(&m, &opts).unwrap();

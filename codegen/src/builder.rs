@@ -15,7 +15,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use symdyn_model::Model;
+use symdyn_model::{Base, Model};
 
 use crate::error::GenerateError;
 use crate::generate::{Generated, Options, generate, sanitize_ident};
@@ -69,6 +69,7 @@ pub struct Builder {
     /// Set by the setters that `crate::options` generates from the option
     /// table, one per option (`tip`, `kinematics_only`, `lanes`, ...).
     pub(crate) options: Options,
+    base: Base,
     rerun: bool,
 }
 
@@ -80,6 +81,7 @@ impl Builder {
             module: None,
             out_dir: None,
             options: Options::default(),
+            base: Base::Fixed,
             rerun: true,
         }
     }
@@ -102,13 +104,18 @@ impl Builder {
         self
     }
 
-    /// The base the URDF is loaded with.
-    fn base(&self) -> symdyn_model::Base {
-        if self.options.floating_base {
-            symdyn_model::Base::Floating
-        } else {
-            symdyn_model::Base::Fixed
-        }
+    /// Loads the URDF with a floating base, a free-flyer at the root link
+    /// ([`Base::Floating`]), and so generates a floating-base module: `q` is
+    /// `[x y z, qx qy qz qw, joints…]` (length `NQ`), `v` the base's spatial
+    /// velocity in the base frame, linear first, then the joints' (length
+    /// `NV`); poses, Jacobians and gravity are in the world frame. The
+    /// functions are those whose [`Needs`](crate::Needs) a floating base
+    /// meets: all but `christoffel` and the parametric family, which
+    /// [`parameters`](Self::parameters) asks for in vain (it is refused).
+    /// Default false.
+    pub fn floating_base(mut self, yes: bool) -> Self {
+        self.base = if yes { Base::Floating } else { Base::Fixed };
+        self
     }
 
     /// The generation options as configured.
@@ -138,8 +145,8 @@ impl Builder {
         self.options
             .check()
             .map_err(|e| BuildError::InvalidSetting(e.setting, e.problem))?;
-        let model = Model::from_urdf_file_with_base(&self.urdf, self.base())
-            .map_err(GenerateError::from)?;
+        let model =
+            Model::from_urdf_file_with_base(&self.urdf, self.base).map_err(GenerateError::from)?;
         model.warnings().iter().for_each(warn);
         Ok(generate(&model, &self.options)?)
     }

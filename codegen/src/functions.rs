@@ -40,15 +40,24 @@ pub enum Scope {
     Robot,
 }
 
-/// What a function needs of the model and the options.
+/// What a function needs of the model and the options: [`Needs::met`]
+/// decides, for each function of the table and each extra one, whether it
+/// is emitted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Needs {
     /// Kinematics only: always emitted.
     Kinematics,
     /// Inertial data: left out with [`Options::dynamics`](crate::Options::dynamics) off.
     Dynamics,
+    /// Inertial data of a fixed base (`christoffel`: the Christoffel symbols
+    /// of `M` assume `q̇ = v`, which a floating base's quaternion breaks).
+    FixedBase,
+    /// Inertial data of a floating base (`centroidal_momentum_matrix`):
+    /// emitted for a model with a floating base.
+    FloatingBase,
     /// The parametric family (regressor, `_with` variants): emitted with
-    /// [`Options::parameters`](crate::Options::parameters) on.
+    /// [`Options::parameters`](crate::Options::parameters) on, for a fixed
+    /// base.
     Parameters,
     /// Kinematic derivatives (`jacobian_dot`, `tip_bias_acceleration`):
     /// emitted with [`Options::derivatives`](crate::Options::derivatives) on.
@@ -56,9 +65,24 @@ pub enum Needs {
     /// Derivatives of the dynamics: emitted with
     /// [`Options::derivatives`](crate::Options::derivatives) on.
     DynamicsDerivatives,
-    /// Inertial data of a floating base (`centroidal_momentum_matrix`):
-    /// emitted with [`Options::floating_base`](crate::Options::floating_base) on.
-    FloatingBase,
+}
+
+impl Needs {
+    /// Whether a function with these needs is emitted for `model` (whose
+    /// base, fixed or floating, is [`Model::is_floating`](symdyn_model::Model::is_floating))
+    /// under `opts`.
+    pub fn met(self, model: &symdyn_model::Model, opts: &crate::Options) -> bool {
+        let floating = model.is_floating();
+        match self {
+            Needs::Kinematics => true,
+            Needs::Dynamics => opts.dynamics,
+            Needs::FixedBase => opts.dynamics && !floating,
+            Needs::FloatingBase => opts.dynamics && floating,
+            Needs::Parameters => opts.dynamics && opts.parameters && !floating,
+            Needs::KinematicDerivatives => opts.derivatives,
+            Needs::DynamicsDerivatives => opts.dynamics && opts.derivatives,
+        }
+    }
 }
 
 /// One generated function: its name, signature, documentation and builder.
@@ -158,7 +182,7 @@ functions! {
     Christoffel => {
         name: "christoffel",
         scope: Scope::Robot,
-        needs: Needs::Dynamics,
+        needs: Needs::FixedBase,
         args: Q,
         shape: &[&[Dim::Nv, Dim::Nv, Dim::Nv]],
         doc: &[
@@ -460,8 +484,12 @@ impl std::str::FromStr for Function {
 fn build_coriolis_matrix(l: &mut Lowering, _tip: usize) -> Result<Vec<Id>, GenerateError> {
     if l.sm.model.is_floating() {
         // Christoffel symbols of M assume q̇ = v: the body-level
-        // factorisation instead, summed per body or per subtree.
+        // factorisation instead, summed per subtree (the composite form,
+        // taken as named) or per body. `lower` refuses the other named forms.
         let composite = crate::coriolis_composite::coriolis_matrix(&mut l.sm);
+        if l.coriolis == CoriolisForm::Composite {
+            return Ok(composite);
+        }
         let body_level = crate::floating_coriolis::coriolis_matrix(&mut l.sm);
         return Ok(l.cheaper(
             (

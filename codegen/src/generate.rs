@@ -10,7 +10,7 @@ use symdyn_model::Model;
 use crate::emit::{EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
 use crate::error::{GenerateError, GenerateErrorKind};
 pub use crate::functions::Function;
-use crate::functions::{BaseParams, FUNCTIONS, FunctionDef, Lowering, Needs, Scope};
+use crate::functions::{BaseParams, FUNCTIONS, FunctionDef, Lowering, Scope};
 use crate::kinematics::SymModel;
 
 /// The generator's version, written into every header.
@@ -28,31 +28,13 @@ pub const HARD_MAX_DOF: usize = u16::MAX as usize;
 // in the option table of `crate::options`.
 pub use crate::options::Options;
 
-/// The functions of the table that a floating base gets (the others assume
-/// `q̇ = v`, which a quaternion breaks, or are not written for it yet).
-pub const FLOATING_BASE_FUNCTIONS: &[Function] = &[
-    Function::Fk,
-    Function::Jacobian,
-    Function::FkJacobian,
-    Function::MassMatrix,
-    Function::CoriolisMatrix,
-    Function::Gravity,
-    Function::InverseDynamics,
-    Function::ForwardDynamics,
-    Function::KineticEnergy,
-    Function::PotentialEnergy,
-    Function::CentroidalMomentumMatrix,
-    Function::JacobianDot,
-    Function::TipBiasAcceleration,
-    Function::GravityDerivatives,
-    Function::InverseDynamicsDerivatives,
-    Function::ForwardDynamicsDerivatives,
-];
-
-/// How `coriolis_matrix` is built on a fixed base; every form gives the
-/// same, Christoffel-consistent `C`. (A floating base takes the cheaper of
-/// the composite form and the body-level factorisation of
-/// [`crate::floating_coriolis`], by operation count, whatever is named.)
+/// How `coriolis_matrix` is built; every form gives the same,
+/// Christoffel-consistent `C`. On a floating base (the model's),
+/// [`Auto`](Self::Auto) takes the cheaper of the composite form and the
+/// body-by-body factorisation of [`crate::floating_coriolis`], by operation
+/// count, and [`Composite`](Self::Composite) the composite form; the
+/// Christoffel and momentum forms assume `q̇ = v`, which the base's
+/// quaternion breaks, and are refused there.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum CoriolisForm {
     /// Whichever of [`Christoffel`](Self::Christoffel),
@@ -73,6 +55,19 @@ pub enum CoriolisForm {
     /// and Coriolis term `B^c` in one frame ([`crate::coriolis_composite`]):
     /// O(n·d) expressions for n joints at depth d, the cheapest on trees.
     Composite,
+}
+
+impl CoriolisForm {
+    /// The form's name as the command line spells it: `auto`, `christoffel`,
+    /// `momentum`, `composite`.
+    pub fn name(self) -> &'static str {
+        match self {
+            CoriolisForm::Auto => "auto",
+            CoriolisForm::Christoffel => "christoffel",
+            CoriolisForm::Momentum => "momentum",
+            CoriolisForm::Composite => "composite",
+        }
+    }
 }
 
 /// The outcome of [`CoriolisForm::Auto`]: the form taken and what each
@@ -262,26 +257,27 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
         );
         return Err(e);
     }
-    if opts.floating_base != model.is_floating() {
-        let problem = if opts.floating_base {
-            "was loaded with a fixed base, but a floating base was asked for: load it with Model::from_urdf_file_with_base(path, Base::Floating), which adds the free-flyer at the root link"
-        } else {
-            "was loaded with a floating base (a free-flyer at the root link), but Options::floating_base is off: set it, or load the model with a fixed base"
-        };
+    if model.is_floating() && opts.parameters {
         return Err(GenerateError::new(
             &model.source,
-            "robot",
+            "option parameters",
             GenerateErrorKind::Unsupported,
-            problem,
+            "the parametric family is generated for a fixed base only, and the model has a floating base (the derivatives do work with a floating base)",
         ));
     }
-    if opts.floating_base && opts.parameters {
+    if model.is_floating()
+        && let form @ (CoriolisForm::Christoffel | CoriolisForm::Momentum) = opts.coriolis
+    {
         return Err(GenerateError::new(
             &model.source,
-            "option floating_base",
+            "option coriolis",
             GenerateErrorKind::Unsupported,
-            "cannot be combined with parameters: the parametric family is generated for a fixed base only (the derivatives do work with a floating base)",
-        ));
+            format!(
+                "the model has a floating base, and the {} form assumes q̇ = v, which the base's quaternion breaks: name the composite form or leave the choice automatic",
+                form.name()
+            ),
+        )
+        .with_remedy(crate::options::Setting::Coriolis, ""));
     }
     let n = model.dof();
     if n == 0 {
@@ -411,18 +407,10 @@ pub fn lower_with<'m>(
     let table = Function::ALL
         .iter()
         .filter(|f| !opts.skip.contains(f))
-        .filter(|f| !opts.floating_base || FLOATING_BASE_FUNCTIONS.contains(f))
         .map(|f| f.def());
     let defs: Vec<&FunctionDef> = table
         .chain(extra)
-        .filter(|d| match d.needs {
-            Needs::Kinematics => true,
-            Needs::Dynamics => opts.dynamics,
-            Needs::Parameters => opts.dynamics && opts.parameters,
-            Needs::KinematicDerivatives => opts.derivatives,
-            Needs::DynamicsDerivatives => opts.dynamics && opts.derivatives,
-            Needs::FloatingBase => opts.dynamics && opts.floating_base,
-        })
+        .filter(|d| d.needs.met(model, opts))
         .collect();
     debug_assert_eq!(FUNCTIONS.len(), Function::ALL.len());
 
@@ -809,7 +797,7 @@ fn header(
     // Nothing for the Christoffel form, named or chosen: the module is then
     // byte for byte the one from before the automatic choice existed.
     match (opts.coriolis, coriolis) {
-        (CoriolisForm::Momentum | CoriolisForm::Composite, _) if !opts.floating_base => {
+        (CoriolisForm::Momentum | CoriolisForm::Composite, _) => {
             h.push_str(&format!("// Coriolis matrix: {:?} form\n", opts.coriolis))
         }
         (CoriolisForm::Auto, Some(c)) if c.form != CoriolisForm::Christoffel => {
@@ -820,7 +808,7 @@ fn header(
         }
         _ => {}
     }
-    if opts.floating_base {
+    if model.is_floating() {
         h.push_str("// Floating base: q = [x y z, qx qy qz qw, joints] (NQ), v = [base twist in the base frame, linear first; joints] (NV)\n");
     }
     if !opts.skip.is_empty() {
@@ -903,6 +891,68 @@ mod tests {
     }
 
     #[test]
+    fn the_model_decides_the_base() {
+        // A massless base would let the base and the first joint turn
+        // against each other at no cost: give it an inertia.
+        let urdf = TWO.replace(
+            r#"<link name="base"/>"#,
+            r#"<link name="base"><inertial><mass value="2"/><inertia ixx="0.2" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.2"/></inertial></link>"#,
+        );
+        let model = Model::from_urdf_str_with_base(&urdf, "two.urdf", symdyn_model::Base::Floating)
+            .unwrap();
+        let opts = Options::default();
+        let floating = generate(&model, &opts).unwrap();
+        let names: Vec<&str> = floating.functions.iter().map(|f| f.name.as_str()).collect();
+        let expected: Vec<&str> = Function::ALL
+            .iter()
+            .filter(|f| f.def().needs.met(&model, &opts))
+            .map(|f| f.name())
+            .collect();
+        assert_eq!(names, expected);
+        assert!(names.contains(&"centroidal_momentum_matrix") && !names.contains(&"christoffel"));
+        assert!(floating.source.contains("pub const NQ: usize = 9;"));
+        assert!(floating.source.contains("// Floating base: q = "));
+        // Auto compares the two floating forms; composite is taken as named.
+        let coriolis = |g: &Generated| {
+            g.functions
+                .iter()
+                .find(|f| f.name == "coriolis_matrix")
+                .unwrap()
+                .formulations
+                .len()
+        };
+        assert_eq!(coriolis(&floating), 1);
+        let composite = Options {
+            coriolis: CoriolisForm::Composite,
+            ..Options::default()
+        };
+        assert_eq!(coriolis(&generate(&model, &composite).unwrap()), 0);
+        for form in [CoriolisForm::Christoffel, CoriolisForm::Momentum] {
+            let named = Options {
+                coriolis: form,
+                ..Options::default()
+            };
+            let e = generate(&model, &named).unwrap_err();
+            assert_eq!(e.kind, GenerateErrorKind::Unsupported);
+            assert_eq!(
+                e.remedy.as_ref().map(|r| r.setting),
+                Some(crate::Setting::Coriolis)
+            );
+            let text = e.to_string();
+            assert!(
+                text.contains(form.name()) && text.contains("floating base"),
+                "{text}"
+            );
+        }
+        let parameters = Options {
+            parameters: true,
+            ..Options::default()
+        };
+        let e = generate(&model, &parameters).unwrap_err();
+        assert_eq!(e.kind, GenerateErrorKind::Unsupported);
+    }
+
+    #[test]
     fn formulation_choices_are_data_and_the_docs_are_written_from_them() {
         let model = Model::from_urdf_str(TWO, "two.urdf").unwrap();
         let opts = Options {
@@ -938,7 +988,7 @@ mod tests {
         let names: Vec<&str> = all.functions.iter().map(|f| f.name.as_str()).collect();
         let every: Vec<&str> = Function::ALL
             .iter()
-            .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
+            .filter(|f| f.def().needs.met(&model, &Options::default()))
             .map(|f| f.name())
             .collect();
         assert_eq!(names, every);
@@ -957,7 +1007,7 @@ mod tests {
         .unwrap();
         for &f in Function::ALL
             .iter()
-            .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
+            .filter(|f| f.def().needs.met(&model, &Options::default()))
         {
             let emitted = some.source.contains(&format!("pub fn {}(", f.name()));
             assert_eq!(emitted, !skip.contains(&f), "{f}");

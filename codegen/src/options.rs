@@ -137,42 +137,6 @@ macro_rules! option_table {
                 }
             }
 
-            /// Generate for a floating base: the model must have been loaded with
-            /// [`symdyn_model::Base::Floating`] (a free-flyer at the root link). Then
-            /// `q` is `[x y z, qx qy qz qw, joints…]` (length `NQ`), `v` the base's
-            /// spatial velocity in the base frame, linear first, then the joints'
-            /// (length `NV`); poses and Jacobians are in the world frame, gravity too.
-            /// The functions are those of [`FLOATING_BASE_FUNCTIONS`](crate::generate::FLOATING_BASE_FUNCTIONS).
-            floating_base: bool {
-                default false;
-                setting FloatingBase "Options::floating_base";
-                builder {
-                    "Builder::floating_base(true)"
-                    /// Generate for a floating base (a free-flyer at the root link; see
-                    /// [`Options::floating_base`]); default false.
-                    fn floating_base(yes: bool) set yes;
-                }
-                // It needs a model loaded with a floating base: the golden test
-                // generates those robots separately.
-                cli {
-                    "--floating-base"
-                    #[arg(long)]
-                    floating_base: bool => |o, v| o.floating_base = v;
-                    generate {
-                        /// Floating base: a free-flyer at the root link. `q` starts with the base
-                        /// position and unit quaternion `[x y z, qx qy qz qw]` (world frame), `v`
-                        /// with the base's twist in the base frame, linear first; constants `NQ`
-                        /// and `NV`; fk/jacobian, M, C, g, ID, FD, energies and
-                        /// centroidal_momentum_matrix are emitted (and the derivatives with
-                        /// --derivatives; not with --parameters, which is refused).
-                    }
-                    info {
-                        /// Count the functions of a floating base (a free-flyer at the root
-                        /// link), as `generate --floating-base` emits them.
-                    }
-                }
-            }
-
             /// Refuse a model that loaded with warnings ([`Model::warnings`](symdyn_model::Model::warnings): a
             /// non-physical inertia, a `<mimic>` in a fixed joint) instead of
             /// generating from the values as given.
@@ -320,18 +284,20 @@ macro_rules! option_table {
                     #[arg(long, value_enum, default_value_t = CoriolisArg::Auto)]
                     coriolis: CoriolisArg => |o, v| o.coriolis = v.into();
                     generate {
-                        /// How to form the Coriolis matrix on a fixed base: from the Christoffel
-                        /// symbols (O(n³) expressions), from the momentum M q̇ (O(n²)) or from the
-                        /// subtrees' composite inertias (O(n·d)); by default whichever takes
-                        /// fewest operations for this robot. (A floating base takes the cheaper of
-                        /// the composite and the body-by-body form.)
+                        /// How to form the Coriolis matrix: from the Christoffel symbols (O(n³)
+                        /// expressions), from the momentum M q̇ (O(n²)) or from the subtrees'
+                        /// composite inertias (O(n·d)); by default whichever takes fewest
+                        /// operations for this robot. A floating base takes composite, or by
+                        /// default the cheaper of composite and body by body; christoffel and
+                        /// momentum, which assume q̇ = v, are refused there.
                     }
                     info {
-                        /// How to form the Coriolis matrix on a fixed base: from the Christoffel
-                        /// symbols (O(n³) expressions), from the momentum M q̇ (O(n²)) or from the
-                        /// subtrees' composite inertias (O(n·d)); by default whichever takes
-                        /// fewest operations for this robot. (A floating base takes the cheaper of
-                        /// the composite and the body-by-body form.)
+                        /// How to form the Coriolis matrix: from the Christoffel symbols (O(n³)
+                        /// expressions), from the momentum M q̇ (O(n²)) or from the subtrees'
+                        /// composite inertias (O(n·d)); by default whichever takes fewest
+                        /// operations for this robot. A floating base takes composite, or by
+                        /// default the cheaper of composite and body by body; christoffel and
+                        /// momentum, which assume q̇ = v, are refused there.
                     }
                 }
             }
@@ -434,6 +400,12 @@ macro_rules! define_options {
         /// What to generate and how. Every field is an entry of
         /// [`option_table!`](crate::option_table), which also gives its default,
         /// its [`Builder`](crate::Builder) method and its command-line flag.
+        ///
+        /// The base is the model's, not an option: a model loaded with a
+        /// floating base ([`Model::is_floating`](symdyn_model::Model::is_floating))
+        /// gets a floating-base module. Where the generator loads the URDF
+        /// itself, [`Builder::floating_base`](crate::Builder::floating_base)
+        /// (and the command line's `--floating-base`) chooses how.
         #[derive(Clone, Debug)]
         pub struct Options {
             $(
@@ -628,7 +600,7 @@ mod tests {
 
     #[test]
     fn every_option_has_one_setting_and_its_words() {
-        assert_eq!(Setting::ALL.len(), 14);
+        assert_eq!(Setting::ALL.len(), 13);
         for &s in Setting::ALL {
             assert!(s.option_words().starts_with("Options::"), "{s:?}");
             assert!(s.option_words()[9..].starts_with(s.field()), "{s:?}");

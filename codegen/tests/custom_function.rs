@@ -68,7 +68,7 @@ fn extra_functions_are_emitted_evaluated_and_leave_the_rest_unchanged() {
         let names: Vec<&str> = with.functions.iter().map(|f| f.name.as_str()).collect();
         let mut expected: Vec<&str> = Function::ALL
             .iter()
-            .filter(|f| matches!(f.def().needs, Needs::Kinematics | Needs::Dynamics))
+            .filter(|f| f.def().needs.met(&model, &opts))
             .map(|f| f.name())
             .collect();
         expected.insert(3, "tip_x");

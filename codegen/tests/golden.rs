@@ -41,7 +41,6 @@ const FIXTURES: &[(&str, &str)] = &[("planar2r", "default"), ("ur5e", "default")
 /// them instead (or why it need not).
 const COVERED_OTHERWISE: &[(Setting, &str)] = &[
     (Setting::Tips, "the `last_tip` variant"),
-    (Setting::FloatingBase, "FLOATING"),
     (Setting::Strict, "refuses or generates the same module"),
     (Setting::MaxDof, "changes no module it lets through"),
 ];
@@ -117,7 +116,6 @@ fn hashed_modules() -> Vec<(String, String)> {
         for &(label, derivatives) in *variants {
             let opts = Options {
                 tips: vec!["all".into()],
-                floating_base: true,
                 derivatives,
                 ..Options::default()
             };

@@ -15,6 +15,13 @@ pub struct GenerateArgs {
     /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward, hobby5, quadruped.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
+    /// Floating base: load the URDF with a free-flyer at the root link. `q` starts with
+    /// the base position and unit quaternion `[x y z, qx qy qz qw]` (world frame), `v`
+    /// with the base's twist in the base frame, linear first; constants `NQ` and `NV`;
+    /// every function but christoffel is emitted, centroidal_momentum_matrix too (and
+    /// the derivatives with --derivatives; not with --parameters, which is refused).
+    #[arg(long)]
+    floating_base: bool,
     // The generator's options, from the option table of `symdyn_codegen::options`.
     #[command(flatten)]
     options: super::args::GenerateOptionArgs,
@@ -29,7 +36,8 @@ pub struct GenerateArgs {
 pub fn run(a: GenerateArgs) -> Result<(), CliError> {
     let mut opts = Options::default();
     a.options.apply(&mut opts);
-    let base = if opts.floating_base {
+    // The model carries the base; the generator follows it.
+    let base = if a.floating_base {
         symdyn::model::Base::Floating
     } else {
         symdyn::model::Base::Fixed

@@ -15,6 +15,10 @@ pub struct InfoArgs {
     /// A bundled robot instead of a file: planar2r, ur5e, panda, awkward, hobby5, quadruped.
     #[arg(long, conflicts_with = "urdf")]
     robot: Option<String>,
+    /// Load the URDF with a floating base (a free-flyer at the root link) and count the
+    /// functions `generate --floating-base` emits for it.
+    #[arg(long)]
+    floating_base: bool,
     // The generator's options, from the option table of `symdyn_codegen::options`.
     #[command(flatten)]
     options: super::args::InfoOptionArgs,
@@ -37,7 +41,7 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
     if opts.tips.is_empty() {
         opts.tips = vec!["all".to_string()];
     }
-    let base = if opts.floating_base {
+    let base = if a.floating_base {
         symdyn::model::Base::Floating
     } else {
         symdyn::model::Base::Fixed
@@ -151,11 +155,7 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
         writeln!(
             o,
             "coriolis_matrix: {} form, chosen by operation count (christoffel {}, momentum {}, composite {})",
-            match c.form {
-                symdyn::codegen::CoriolisForm::Momentum => "momentum",
-                symdyn::codegen::CoriolisForm::Composite => "composite",
-                _ => "christoffel",
-            },
+            c.form.name(),
             c.christoffel_ops,
             c.momentum_ops,
             c.composite_ops
