@@ -279,6 +279,27 @@ fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
         )
         .with_remedy(crate::options::Setting::Coriolis, ""));
     }
+    // The emitted signatures take one coordinate per velocity (DOF), with the
+    // free-flyer's quaternion as their one exception; ball and planar joints
+    // (unit quaternion, unit complex number) need the nq/nv split everywhere.
+    if let Some(j) = model.joints.iter().find(|j| {
+        matches!(
+            j.kind,
+            symdyn_model::JointKind::Spherical | symdyn_model::JointKind::Planar
+        )
+    }) {
+        return Err(GenerateError::new(
+            &model.source,
+            format!("joint \"{}\"", j.name),
+            GenerateErrorKind::Unsupported,
+            format!(
+                "is a {} joint (nq {}, nv {}), which the generator does not emit yet; the generic runtime (symdyn_runtime::floating) runs this model",
+                j.kind.as_str(),
+                j.kind.nq(),
+                j.kind.nv()
+            ),
+        ));
+    }
     let n = model.dof();
     if n == 0 {
         return Err(GenerateError::new(
