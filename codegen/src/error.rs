@@ -123,13 +123,18 @@ impl fmt::Display for Worded<'_> {
 }
 
 impl From<ModelError> for GenerateError {
+    /// The model's error; where it is a choice not made (several leaves and
+    /// no tip), the option that makes it is the remedy, with the candidates
+    /// after it.
     fn from(e: ModelError) -> Self {
-        Self::new(
-            e.file,
-            e.element,
-            GenerateErrorKind::Model(e.kind),
-            e.problem,
-        )
+        let rest = e.candidate_list();
+        let kind = GenerateErrorKind::Model(e.kind);
+        match e.kind {
+            ModelErrorKind::AmbiguousTip => {
+                Self::new(e.file, e.element, kind, e.problem).with_remedy(Setting::Tips, rest)
+            }
+            _ => Self::new(e.file, e.element, kind, format!("{}{rest}", e.problem)),
+        }
     }
 }
 

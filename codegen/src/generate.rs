@@ -370,25 +370,9 @@ fn tips(model: &Model, opts: &Options) -> Result<Vec<symdyn_model::LinkFrame>, G
 }
 
 /// The model's single leaf. With several, the error lists them and names the
-/// option that chooses as data (the model's own message names the command
-/// line's flag, which the Builder and the library do not have).
+/// option that chooses as data (see `From<ModelError>` for [`GenerateError`]).
 fn single_tip(model: &Model) -> Result<symdyn_model::LinkFrame, GenerateError> {
-    model.tip(None).cloned().map_err(|e| {
-        if e.kind != symdyn_model::ModelErrorKind::AmbiguousTip {
-            return e.into();
-        }
-        let leaves = model.tip_candidates();
-        GenerateError::new(
-            e.file,
-            e.element,
-            GenerateErrorKind::Model(e.kind),
-            format!("the tree has {} leaf links; name the tip", leaves.len()),
-        )
-        .with_remedy(
-            crate::options::Setting::Tips,
-            format!(", one of: {}", leaves.join(", ")),
-        )
-    })
+    Ok(model.tip(None)?.clone())
 }
 
 /// Function-name suffixes of the tips: `[a-z0-9_]`, unique.

@@ -58,8 +58,14 @@ pub struct ModelError {
     pub element: String,
     /// The category, for programs.
     pub kind: ModelErrorKind,
-    /// The problem, for people.
+    /// The problem, for people; with [`candidates`](Self::candidates), the
+    /// words before they are listed.
     pub problem: String,
+    /// What to choose among when the problem is a choice not made (the leaf
+    /// links of [`ModelErrorKind::AmbiguousTip`]); empty otherwise. As data,
+    /// so that an interface can name the option that makes the choice in its
+    /// own words (`name the tip (--tip LINK), one of: a, b`).
+    pub candidates: Vec<String>,
 }
 
 impl ModelError {
@@ -75,6 +81,23 @@ impl ModelError {
             element: element.into(),
             kind,
             problem: problem.into(),
+            candidates: Vec::new(),
+        }
+    }
+
+    /// The error with what to choose among.
+    pub fn with_candidates(mut self, candidates: Vec<String>) -> Self {
+        self.candidates = candidates;
+        self
+    }
+
+    /// The candidates as the message lists them after the problem,
+    /// `, one of: a, b`; empty without candidates.
+    pub fn candidate_list(&self) -> String {
+        if self.candidates.is_empty() {
+            String::new()
+        } else {
+            format!(", one of: {}", self.candidates.join(", "))
         }
     }
 }
@@ -83,7 +106,8 @@ impl fmt::Display for ModelError {
     /// One line: control characters (a newline in a link name, say) and
     /// invisible direction overrides are shown escaped, never printed raw.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_located(f, &self.file, &self.element, &self.problem)
+        let problem = format!("{}{}", self.problem, self.candidate_list());
+        write_located(f, &self.file, &self.element, &problem)
     }
 }
 

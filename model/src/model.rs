@@ -237,12 +237,9 @@ impl Model {
                 &self.source,
                 "robot",
                 ModelErrorKind::AmbiguousTip,
-                format!(
-                    "the tree has {} leaf links; name the tip (--tip LINK), one of: {}",
-                    many.len(),
-                    many.join(", ")
-                ),
-            )),
+                format!("the tree has {} leaf links; name the tip", many.len()),
+            )
+            .with_candidates(many.iter().map(|l| l.to_string()).collect())),
         }
     }
 

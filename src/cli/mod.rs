@@ -138,8 +138,19 @@ pub fn bundled_names() -> String {
     names.join(", ")
 }
 
-/// Runs the parsed command line.
+/// Runs the parsed command line. A model's error that an option resolves
+/// (several leaves and no tip) names it as this command line's flag.
 pub fn run(cli: Cli) -> Result<(), CliError> {
+    run_command(cli).map_err(|e| match e.downcast_ref::<symdyn::model::ModelError>() {
+        Some(m) if !m.candidates.is_empty() => symdyn::codegen::GenerateError::from(m.clone())
+            .worded(args::flag_words)
+            .to_string()
+            .into(),
+        _ => e,
+    })
+}
+
+fn run_command(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Generate(a) => generate::run(a),
         Command::Drop(a) => drop::run(a),
