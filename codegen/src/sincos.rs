@@ -10,7 +10,7 @@
 /// The text of the `sincos`, `sincos_kernel` and `sincos_outlined` that a
 /// module carries (private to it), emitted as it stands. The same text is
 /// compiled into this crate, crate-private at its root, for the tests here
-/// and the batch template ([`crate::lanes`]).
+/// and the batch template (`crate::lanes`).
 pub const SOURCE: &str = include_str!("sincos_kernel.rs");
 
 #[cfg(test)]
