@@ -172,26 +172,6 @@ pub fn rnea<const NQ: usize, const NV: usize>(
     tau
 }
 
-/// `C(q, v) v + g(q) = RNE(q, v, 0)`.
-pub fn nonlinear_effects<const NQ: usize, const NV: usize>(
-    model: &Model,
-    gravity: &Vector3<f64>,
-    q: &SVector<f64, NQ>,
-    v: &VelocityVector<NV>,
-) -> VelocityVector<NV> {
-    rnea(model, gravity, q, v, &VelocityVector::<NV>::zeros())
-}
-
-/// `g(q) = RNE(q, 0, 0)`.
-pub fn generalized_gravity<const NQ: usize, const NV: usize>(
-    model: &Model,
-    gravity: &Vector3<f64>,
-    q: &SVector<f64, NQ>,
-) -> VelocityVector<NV> {
-    let zero = VelocityVector::<NV>::zeros();
-    rnea(model, gravity, q, &zero, &zero)
-}
-
 /// Composite inertias (each body's subtree, body coordinates) and the local
 /// transforms they were folded with.
 fn composite_inertias<const NQ: usize, const NV: usize>(
