@@ -1,4 +1,4 @@
-//! Batched evaluation (issue 17), per state, side by side in one run:
+//! Batched evaluation, per state, side by side in one run:
 //! the scalar generated functions against their 4-lane (`symdyn::generated::*_lanes`)
 //! and 8-lane (`benches/build.rs`) batched forms, for FK, Jacobian, M, g, ID
 //! and FD on the UR5e and the Panda; the UR5e's 4 lanes also expressed with

@@ -1,4 +1,4 @@
-//! Inverse kinematics benchmark (issue 6, "Benchmarks"): success rate, mean
+//! Inverse kinematics benchmark: success rate, mean
 //! iterations, median and p99 time per solve, on the bundled `ur5e` (tip
 //! `tool0`) and `panda` (tip `panda_link8`), for symdyn's solvers on the
 //! generated and on the generic (`GenericRobot<N>`) model, and for the `k`

@@ -1,4 +1,4 @@
-//! The IK benchmark protocol of issue 6, shared by `benches/ik.rs`:
+//! The IK benchmark protocol, shared by `benches/ik.rs`:
 //! problems (random reachable targets and random seeds, fixed RNG seed),
 //! independent verification of a claimed solution, the bridge to `k`'s
 //! nalgebra 0.30 types, and order statistics.
