@@ -11,7 +11,7 @@
 //! both with the velocity in the child frame.
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector4};
-use symdyn_model::Model;
+use symdyn_model::{JointKind, Model};
 
 use crate::joint::{AnyJoint, FreeFlyer, Planar, Prismatic, Revolute, Spherical};
 
@@ -21,7 +21,8 @@ pub trait ConfigurationSpace {
     fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]);
     /// `out = q₁ ⊖ q₀`.
     fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]);
-    /// The neutral configuration (zero, the identity rotation).
+    /// The neutral configuration (zero, the identity rotation): the model's
+    /// [`JointKind::neutral`], the one table of these values.
     fn neutral(&self, out: &mut [f64]);
     /// A random configuration: Euclidean coordinates uniform in
     /// `[−half_width, half_width]`, rotations uniform; `uniform` draws from
@@ -43,7 +44,7 @@ macro_rules! euclidean {
                 out[0] = q1[0] - q0[0];
             }
             fn neutral(&self, out: &mut [f64]) {
-                out[0] = 0.0;
+                out[0] = JointKind::Revolute.neutral()[0];
             }
             fn random(&self, uniform: &mut dyn FnMut() -> f64, half_width: f64, out: &mut [f64]) {
                 out[0] = euclidean_random(uniform, half_width);
@@ -87,7 +88,7 @@ impl ConfigurationSpace for Spherical {
         out[..3].copy_from_slice(w.as_slice());
     }
     fn neutral(&self, out: &mut [f64]) {
-        out[..4].copy_from_slice(&[0.0, 0.0, 0.0, 1.0]);
+        out[..4].copy_from_slice(JointKind::Spherical.neutral());
     }
     fn random(&self, uniform: &mut dyn FnMut() -> f64, _half_width: f64, out: &mut [f64]) {
         out[..4].copy_from_slice(random_quaternion(uniform).as_slice());
@@ -129,7 +130,7 @@ impl ConfigurationSpace for Planar {
         out[2] = w;
     }
     fn neutral(&self, out: &mut [f64]) {
-        out[..4].copy_from_slice(&[0.0, 0.0, 1.0, 0.0]);
+        out[..4].copy_from_slice(JointKind::Planar.neutral());
     }
     fn random(&self, uniform: &mut dyn FnMut() -> f64, half_width: f64, out: &mut [f64]) {
         out[0] = euclidean_random(uniform, half_width);
@@ -177,7 +178,7 @@ impl ConfigurationSpace for FreeFlyer {
         out[3..6].copy_from_slice(phi.as_slice());
     }
     fn neutral(&self, out: &mut [f64]) {
-        out[..7].copy_from_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        out[..7].copy_from_slice(JointKind::FreeFlyer.neutral());
     }
     fn random(&self, uniform: &mut dyn FnMut() -> f64, half_width: f64, out: &mut [f64]) {
         for x in out[..3].iter_mut() {

@@ -25,7 +25,7 @@ use symdyn_algorithms::{Force, Heap, JointModel, JointView, Motion, Scalar, Tran
 use crate::expr::Id;
 use crate::kinematics::SymModel;
 use crate::rnea_derivatives::{body_inertia, depths};
-use crate::scalar::Sym;
+use crate::scalar::{Sym, syms};
 
 /// `C(q, q̇)` (or `C(q, v)` on a floating base), row-major `nv × nv`: each
 /// root subtree in the frame of a body of its trunk, the depth with the
@@ -58,7 +58,7 @@ fn in_trunk_frames(sm: &mut SymModel, depth: usize) -> Vec<Id> {
     let (n, nv) = (model.bodies(), model.nv());
     let parents: Vec<Option<usize>> = (0..n).map(|i| model.joints[i].parent).collect();
     let local: Vec<Transform<Sym>> = sm.local.clone();
-    let qd: Vec<Sym> = sm.qd.iter().map(|&x| Sym(x)).collect();
+    let qd = syms(&sm.qd);
     sm.g.scope(|| {
         // Gravity plays no part in C; the base accelerations are unused.
         let (frame, _) = frames::<Sym, Heap>(model, &local, &Vector3::zeros(), depth);

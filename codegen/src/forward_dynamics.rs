@@ -9,7 +9,7 @@ use symdyn_algorithms::{Heap, Scalar, forward_dynamics as generic};
 
 use crate::expr::Id;
 use crate::kinematics::SymModel;
-use crate::scalar::Sym;
+use crate::scalar::{Sym, syms};
 
 /// The parent of each velocity coordinate in the tree of coordinates
 /// ([`symdyn_algorithms::forward_dynamics::dof_parents`]).
@@ -27,7 +27,7 @@ pub fn dof_parents(model: &Model) -> Vec<Option<usize>> {
 pub fn solve_mass_matrix(sm: &mut SymModel, m: &[Vec<Id>], rhs: &[Id]) -> Result<Vec<Id>, usize> {
     let parent = dof_parents(sm.model);
     let mut h: Vec<Sym> = m.iter().flatten().map(|&x| Sym(x)).collect();
-    let mut x: Vec<Sym> = rhs.iter().map(|&x| Sym(x)).collect();
+    let mut x = syms(rhs);
     sm.g.scope(|| {
         generic::solve_mass_matrix::<Sym, Heap>(&parent, &mut h, &mut x, |_, d| {
             d.is_structural_zero()

@@ -19,7 +19,7 @@ use crate::expr::Id;
 use crate::expr::Input;
 use crate::kinematics::SymModel;
 use crate::params::InertialParams;
-use crate::scalar::Sym;
+use crate::scalar::{Sym, syms};
 use crate::signature::{Arg, Dim};
 use crate::{
     CoriolisChoice, CoriolisForm, christoffel, crba, energy, forward_dynamics, rnea,
@@ -702,8 +702,7 @@ fn tangent_width(l: &Lowering) -> usize {
 /// rate (mimic joints have no coordinates of their own).
 fn tangent_map(l: &mut Lowering, dir: &[Id]) -> std::collections::HashMap<Input, Id> {
     let model = l.sm.model;
-    let q: Vec<Sym> = l.sm.q.iter().map(|&x| Sym(x)).collect();
-    let dir: Vec<Sym> = dir.iter().map(|&x| Sym(x)).collect();
+    let (q, dir) = (syms(&l.sm.q), syms(dir));
     let mut map = std::collections::HashMap::new();
     l.sm.g.scope(|| {
         let mut rate = [Sym::zero(); 7];

@@ -8,7 +8,7 @@ use symdyn_algorithms::{Heap, Placements, Scalar, Transform};
 
 use crate::expr::{Graph, Id};
 use crate::params::InertialParams;
-use crate::scalar::Sym;
+use crate::scalar::{Sym, syms};
 use crate::signature::{Arg, Sizes};
 
 /// A model lowered into an expression graph: joint variables, each body's
@@ -45,7 +45,7 @@ impl<'m> SymModel<'m> {
         let qd = (0..nv).map(|i| g.input(Arg::Qd.id(), i)).collect();
         let qdd = (0..nv).map(|i| g.input(Arg::Qdd.id(), i)).collect();
         let tau = (0..nv).map(|i| g.input(Arg::Tau.id(), i)).collect();
-        let q_sym: Vec<Sym> = q.iter().map(|&x| Sym(x)).collect();
+        let q_sym = syms(&q);
         let placements = g.scope(|| Placements::<Sym, Heap>::new(model, &q_sym));
         let (local, pose) = (placements.local, placements.pose);
         Self {

@@ -15,11 +15,7 @@ use symdyn_algorithms::{Heap, Motion, Transform, rnea as generic};
 
 use crate::expr::Id;
 use crate::kinematics::SymModel;
-use crate::scalar::Sym;
-
-fn syms(x: &[Id]) -> Vec<Sym> {
-    x.iter().map(|&i| Sym(i)).collect()
-}
+use crate::scalar::{Sym, syms};
 
 /// Spatial velocity of every body frame, body coordinates.
 pub fn velocities(sm: &mut SymModel, qd: &[Id]) -> Vec<Motion<Sym>> {

@@ -14,7 +14,7 @@ use symdyn_model::Model;
 use crate::expr::Id;
 use crate::kinematics::SymModel;
 use crate::params::InertialParams;
-use crate::scalar::Sym;
+use crate::scalar::{Sym, syms};
 
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` under `gravity`, each nv × nv
 /// row-major (on a fixed base `q` and `q̇` have the same size; on a floating
@@ -34,7 +34,6 @@ pub fn rnea_derivatives(
     let local: Vec<Transform<Sym>> = sm.local.clone();
     let (model, params) = (sm.model, sm.params);
     let nv = model.nv();
-    let syms = |x: &[Id]| x.iter().map(|&i| Sym(i)).collect::<Vec<_>>();
     let (qd, qdd) = (syms(qd), syms(qdd));
     let mut best: Option<(usize, Vec<Id>)> = None;
     for depth in depths(model) {

@@ -106,3 +106,8 @@ impl Scalar for Sym {
         with(|g| g.value(self.0) == Some(0.0))
     }
 }
+
+/// Handles of the graph nodes `ids`.
+pub fn syms(ids: &[Id]) -> Vec<Sym> {
+    ids.iter().map(|&i| Sym(i)).collect()
+}
