@@ -14,31 +14,42 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
+use crate::float::ScalarType;
+
 /// The lanes a batched module may have.
 pub const LANES: [usize; 3] = [2, 4, 8];
 
-/// The source of the lane type and the lane-wise `sincos` ([`crate::lanes`]).
-fn lanes_source() -> &'static str {
+/// The source of the lane type and the lane-wise `sincos` ([`crate::lanes`])
+/// for lanes of `scalar`. The template is written for `f64`, and nothing in
+/// it depends on the width but the names `f64` and `u64` (its bit tricks
+/// shift by `u64::BITS`), so an `f32` module's is the same text with `f32`
+/// and `u32`.
+fn lanes_source(scalar: ScalarType) -> String {
     let src = include_str!("lanes.rs");
     let start = src
         .find("/// One `f64` per lane")
         .expect("lanes.rs has the lane type");
     let end = src.find("#[cfg(test)]").unwrap_or(src.len());
-    &src[start..end]
+    let text = &src[start..end];
+    match scalar {
+        ScalarType::F64 => text.to_string(),
+        ScalarType::F32 => text.replace("f64", "f32").replace("u64", "u32"),
+    }
 }
 
-/// The lane type's elementary functions: `f64`'s methods, or `libm`'s in a
-/// no_std module. Only what the functions use: `sqrt` when one takes a square
-/// root, trig only without the module's own `sincos` (a no_std module must
-/// not need `libm` unless its scalar part does).
-fn math(no_std: bool, sqrt: bool, trig: bool) -> TokenStream {
+/// The lane type's elementary functions: the float type's methods, or
+/// `libm`'s in a no_std module. Only what the functions use: `sqrt` when one
+/// takes a square root, trig only without the module's own `sincos` (a
+/// no_std module must not need `libm` unless its scalar part does).
+fn math(scalar: ScalarType, no_std: bool, sqrt: bool, trig: bool) -> TokenStream {
     let mut methods = TokenStream::new();
+    let float = scalar.ident();
     let f = |name: &str| -> TokenStream {
         let ident = quote::format_ident!("{name}");
         if no_std {
-            quote!(libm::#ident)
+            scalar.libm(name)
         } else {
-            quote!(f64::#ident)
+            quote!(#float::#ident)
         }
     };
     if sqrt {
@@ -52,9 +63,10 @@ fn math(no_std: bool, sqrt: bool, trig: bool) -> TokenStream {
     }
     if trig {
         let (sin, cos) = (f("sin"), f("cos"));
-        // `f64::sin_cos` is `(sin, cos)`; libm has its own `sincos`.
+        // `sin_cos` is `(sin, cos)`; libm has its own `sincos`.
         let pair = if no_std {
-            quote!(libm::sincos(self.0[k]))
+            let sincos = scalar.libm("sincos");
+            quote!(#sincos(self.0[k]))
         } else {
             quote!(self.0[k].sin_cos())
         };
@@ -91,6 +103,8 @@ fn math(no_std: bool, sqrt: bool, trig: bool) -> TokenStream {
 pub struct BatchModule {
     /// Number of lanes (one of [`LANES`]).
     pub lanes: usize,
+    /// The float type of the lanes.
+    pub scalar: ScalarType,
     /// The module is for `#![no_std]`.
     pub no_std: bool,
     /// The functions use the lane-wise `sincos` (else `V::sin_cos`).
@@ -104,12 +118,12 @@ impl BatchModule {
     /// [`emit_batched_function`](crate::emit::emit_batched_function)).
     pub fn item(&self, functions: Vec<syn::Item>) -> syn::Item {
         let lanes = Literal::usize_unsuffixed(self.lanes);
-        let math = math(self.no_std, self.sqrt, !self.fast_trig);
-        let mut template: TokenStream = lanes_source().parse().expect("lanes.rs is valid Rust");
+        let math = math(self.scalar, self.no_std, self.sqrt, !self.fast_trig);
+        let src = lanes_source(self.scalar);
+        let mut template: TokenStream = src.parse().expect("lanes.rs is valid Rust");
         if !self.fast_trig {
             // Without the module's own sincos the batch has none either:
             // `V::sin_cos` calls the scalar functions the scalar module calls.
-            let src = lanes_source();
             let cut = src
                 .find("/// `(sin x, cos x)` of every lane")
                 .expect("lanes.rs has sincos");
@@ -119,12 +133,16 @@ impl BatchModule {
             " The module's functions over {} configurations at once, in structure-of-arrays form.",
             self.lanes
         );
+        let float = self.scalar.name();
+        let lines = [
+            format!(" Every `{float}` of a scalar argument or result is a row of `LANES` values,"),
+            format!(" one per configuration (lane): `fk(q: &[[{float}; LANES]; DOF])` returns"),
+            format!(" `[[[{float}; LANES]; 4]; 4]`, and lane `k` of every output is the scalar"),
+        ];
         let mut module: syn::ItemMod = syn::parse_quote! {
             #[doc = #doc]
             ///
-            /// Every `f64` of a scalar argument or result is a row of `LANES` values,
-            /// one per configuration (lane): `fk(q: &[[f64; LANES]; DOF])` returns
-            /// `[[[f64; LANES]; 4]; 4]`, and lane `k` of every output is the scalar
+            #(#[doc = #lines])*
             /// function of lane `k` of the inputs, bit for bit. The code is the scalar
             /// code lane by lane, straight-line and branch-free, so that the compiler
             /// emits packed vector instructions (build with `-C target-cpu=native`,

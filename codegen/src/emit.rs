@@ -8,12 +8,12 @@
 //! because rustc's compile time grows with the square of a function's size.
 
 use std::collections::HashMap;
-use std::str::FromStr;
 
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::expr::{Angle, Graph, Id, Node, OpCount};
+use crate::float::ScalarType;
 use crate::functions::FormulationChoice;
 use crate::signature::{Arg, Dim, Sizes};
 
@@ -25,7 +25,7 @@ pub struct FnSpec {
     pub doc: Vec<String>,
     /// Argument arrays, in order.
     pub args: Vec<Arg>,
-    /// Return shape: one array shape (empty for a scalar `f64`), or several
+    /// Return shape: one array shape (empty for a single number), or several
     /// for a tuple of arrays; `outputs` holds them one after the other.
     pub shape: Vec<Vec<Dim>>,
     /// Outputs, flattened row-major.
@@ -57,14 +57,16 @@ pub const OUTLINED_SINCOS_ABOVE: usize = 8;
 /// Emission options.
 #[derive(Clone, Copy, Debug)]
 pub struct EmitOptions {
-    /// Use `libm` instead of `f64` methods (for `#![no_std]`).
+    /// Use `libm` instead of the float type's methods (for `#![no_std]`).
     pub no_std: bool,
+    /// The float type of arguments, results, temporaries and literals.
+    pub scalar: ScalarType,
     /// Split functions with more statements than this, into parts of at
     /// most this many and at most [`PART_STATEMENTS`].
     pub max_statements: usize,
     /// Call the module's own branch-free `sincos` (see [`crate::sincos`]) instead of
-    /// `f64::sin_cos`/`libm`: inlinable, 1.2–1.8× faster in a latency-bound loop,
-    /// within 2 ulp for |q| < 1.6e6 rad.
+    /// `sin_cos`/`libm`: inlinable, 1.2–1.8× faster in a latency-bound loop,
+    /// within 2 ulp for |q| < 1.6e6 rad (`f64`) or 8192 rad (`f32`).
     pub fast_trig: bool,
 }
 
@@ -72,6 +74,7 @@ impl Default for EmitOptions {
     fn default() -> Self {
         Self {
             no_std: false,
+            scalar: ScalarType::F64,
             // rustc/LLVM crash (SIGSEGV in DWARF scope construction) on functions
             // of ~3000 `let`s with debuginfo on; 1500 leaves a margin.
             max_statements: 1500,
@@ -99,10 +102,7 @@ pub struct FnStats {
 /// An `f64` literal that round-trips exactly (shortest representation,
 /// exponent form for very small or large magnitudes).
 pub fn f64_lit(x: f64) -> TokenStream {
-    debug_assert!(x.is_finite());
-    let s = format!("{:?}", x.abs());
-    let lit = TokenStream::from_str(&s).expect("a float literal");
-    if x < 0.0 { quote!(-#lit) } else { lit }
+    ScalarType::F64.literal(x)
 }
 
 /// The source of the module's private `sincos` ([`crate::sincos::SOURCE`]),
@@ -132,12 +132,15 @@ mod ast {
             path: ident.into(),
         })
     }
-    /// A non-negative float literal that round-trips exactly.
-    pub fn float(x: f64) -> Expr {
+    /// A non-negative float literal that reads back as `x` rounded to `scalar`.
+    pub fn float(x: f64, scalar: crate::float::ScalarType) -> Expr {
         debug_assert!(x.is_finite() && x >= 0.0);
         Expr::Lit(syn::ExprLit {
             attrs: vec![],
-            lit: syn::Lit::Float(syn::LitFloat::new(&format!("{x:?}"), Span::call_site())),
+            lit: syn::Lit::Float(syn::LitFloat::new(
+                &scalar.literal_text(x),
+                Span::call_site(),
+            )),
         })
     }
     pub fn int(k: usize) -> Expr {
@@ -254,6 +257,7 @@ struct Ctx<'g> {
     lanes: Option<usize>,
     places: HashMap<Id, Place>,
     no_std: bool,
+    scalar: ScalarType,
     split: bool,
     /// Trig slot of each angle: `k` for `q[k]` itself, `nq + j` for the
     /// `j`-th scaled angle (a mimic joint's).
@@ -279,7 +283,7 @@ impl TrigSlots {
     }
     /// The angle of slot `k` as emitted: `q[k]`, or `q[i] * scale`
     /// (`V(q[k])` in a batched function).
-    fn angle_tokens(&self, k: usize, batched: bool) -> TokenStream {
+    fn angle_tokens(&self, k: usize, batched: bool, scalar: ScalarType) -> TokenStream {
         let input = |i: usize| {
             let il = Literal::usize_unsuffixed(i);
             if batched {
@@ -293,7 +297,7 @@ impl TrigSlots {
         } else {
             let a = self.scaled[k - self.nq];
             let q = input(a.input.index as usize);
-            let scale = f64_lit(a.scale());
+            let scale = scalar.literal(a.scale());
             quote!((#q * #scale))
         }
     }
@@ -315,9 +319,9 @@ impl Ctx<'_> {
             Node::Const(b) => {
                 let x = f64::from_bits(b);
                 if x < 0.0 {
-                    ast::paren(ast::neg(ast::float(-x)))
+                    ast::paren(ast::neg(ast::float(-x, self.scalar)))
                 } else {
-                    ast::float(x)
+                    ast::float(x, self.scalar)
                 }
             }
             Node::Input(i) => {
@@ -350,7 +354,7 @@ impl Ctx<'_> {
         }
         match self.g.node(id) {
             Node::Const(b) => {
-                let x = f64_lit(f64::from_bits(b));
+                let x = self.scalar.literal(f64::from_bits(b));
                 syn::parse_quote!([#x; LANES])
             }
             Node::Input(i) => ast::index(ast::path(Arg::from_id(i.arg).ident()), i.index as usize),
@@ -382,7 +386,7 @@ impl Ctx<'_> {
                 let neg_part = |x: Id| match self.g.node(x) {
                     Node::Neg(y) => Some(self.operand(y, local)),
                     Node::Const(bits) if f64::from_bits(bits) < 0.0 => {
-                        Some(ast::float(-f64::from_bits(bits)))
+                        Some(ast::float(-f64::from_bits(bits), self.scalar))
                     }
                     _ => None,
                 };
@@ -416,7 +420,8 @@ impl Ctx<'_> {
             Node::Sqrt(a) => {
                 let x = self.operand(a, local);
                 if self.no_std {
-                    syn::parse_quote!(libm::sqrt(#x))
+                    let sqrt = self.scalar.libm("sqrt");
+                    syn::parse_quote!(#sqrt(#x))
                 } else {
                     syn::parse_quote!(#x.sqrt())
                 }
@@ -452,8 +457,8 @@ pub fn emit_function(
 }
 
 /// Emits `spec` in structure-of-arrays form over `lanes` lanes, for a
-/// module's `batch` submodule ([`crate::batch`]): every `f64` of an argument
-/// or result becomes `[f64; LANES]`, every temporary the lane type `V`, and
+/// module's `batch` submodule ([`crate::batch`]): every number of an argument
+/// or result becomes a row of lanes (`[f64; LANES]`), every temporary the lane type `V`, and
 /// the statements are the scalar function's, so lane `k` of the result is
 /// the scalar result of lane `k`'s inputs, bit for bit.
 pub fn emit_batched_function(
@@ -482,11 +487,13 @@ fn emit(
     let batched = lanes.is_some();
     // How `Nq`/`Nv` are spelled (`sizes` is shadowed by the shapes below).
     let dims = *sizes;
+    let scalar = opts.scalar;
+    let float = scalar.ident();
     // Element type of argument and result arrays.
     let elem = if batched {
-        quote!([f64; LANES])
+        quote!([#float; LANES])
     } else {
-        quote!(f64)
+        quote!(#float)
     };
     let live = g.live(&spec.outputs);
     let ops = g.op_count(&spec.outputs);
@@ -572,6 +579,7 @@ fn emit(
         lanes,
         places: HashMap::new(),
         no_std: opts.no_std,
+        scalar,
         split,
         slots,
     };
@@ -579,7 +587,8 @@ fn emit(
         if opts.fast_trig {
             quote!(sincos(#q))
         } else if opts.no_std {
-            quote!(libm::sincos(#q))
+            let sincos = scalar.libm("sincos");
+            quote!(#sincos(#q))
         } else {
             quote!(#q.sin_cos())
         }
@@ -597,7 +606,8 @@ fn emit(
         let mut body = Vec::new();
         for (k, used) in trig_used.iter().enumerate() {
             let (s, c) = ctx.slots.names(k);
-            let x = ctx.slots.angle_tokens(k, batched);
+            let x = ctx.slots.angle_tokens(k, batched, scalar);
+            let (sin, cos) = (scalar.libm("sin"), scalar.libm("cos"));
             body.push(match (used, opts.no_std) {
                 _ if opts.fast_trig && used == &[true, true] => {
                     quote!(let (#s, #c) = #fast(#x);)
@@ -609,9 +619,9 @@ fn emit(
                     quote!(let (#s, #c) = #call;)
                 }
                 ([true, false], false) => quote!(let #s = #x.sin();),
-                ([true, false], true) => quote!(let #s = libm::sin(#x);),
+                ([true, false], true) => quote!(let #s = #sin(#x);),
                 ([false, true], false) => quote!(let #c = #x.cos();),
-                ([false, true], true) => quote!(let #c = libm::cos(#x);),
+                ([false, true], true) => quote!(let #c = #cos(#x);),
                 ([false, false], _) => continue,
             });
         }
@@ -705,12 +715,13 @@ fn emit(
     let (lane_ty, zero, one) = if batched {
         (quote!(V), quote!(V([0.0; LANES])), quote!(V([1.0; LANES])))
     } else {
-        (quote!(f64), quote!(0.0f64), quote!(1.0))
+        let zero: TokenStream = format!("0.0{float}").parse().expect("a literal");
+        (quote!(#float), zero, quote!(1.0))
     };
     let sc_ty = if batched {
         quote!((V, V))
     } else {
-        quote!((f64, f64))
+        quote!((#float, #float))
     };
     let mut parts = Vec::new();
     let mut calls = Vec::new();
@@ -741,7 +752,7 @@ fn emit(
     let sc_items: Vec<TokenStream> = (0..n_slots_trig)
         .map(|k| {
             if trig_used[k] != [false, false] {
-                let x = ctx.slots.angle_tokens(k, batched);
+                let x = ctx.slots.angle_tokens(k, batched, scalar);
                 if opts.fast_trig && !batched {
                     // See `sincos_outlined`: a split function is large.
                     quote!(sincos_outlined(#x))

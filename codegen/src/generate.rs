@@ -7,8 +7,9 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 use symdyn_model::Model;
 
-use crate::emit::{EmitOptions, FnSpec, FnStats, emit_function, f64_lit};
+use crate::emit::{EmitOptions, FnSpec, FnStats, emit_function};
 use crate::error::{GenerateError, GenerateErrorKind};
+use crate::float::ScalarType;
 pub use crate::functions::Function;
 use crate::functions::{BaseParams, FUNCTIONS, FunctionDef, Lowering, Scope};
 use crate::kinematics::SymModel;
@@ -146,25 +147,37 @@ fn comment_safe(s: &str) -> String {
 
 /// Refuses to emit a function that uses a non-finite constant: `format!` would
 /// print it as `inf` or `NaN`, an identifier, and the module would not compile.
-fn check_constants(model: &Model, sm: &SymModel, spec: &FnSpec) -> Result<(), GenerateError> {
+/// In an `f32` module a constant beyond 3.4e38 would be such an infinity.
+fn check_constants(
+    model: &Model,
+    sm: &SymModel,
+    spec: &FnSpec,
+    scalar: ScalarType,
+) -> Result<(), GenerateError> {
     let live = sm.g.live(&spec.outputs);
-    let bad = live.iter().enumerate().any(|(i, &l)| {
-        l && sm
-            .g
-            .value(crate::expr::Id::from_index(i))
-            .is_some_and(|x| !x.is_finite())
+    let bad = live.iter().enumerate().find_map(|(i, &l)| {
+        let x = sm.g.value(crate::expr::Id::from_index(i))?;
+        (l && !scalar.is_finite(x)).then_some(x)
     });
-    if !bad {
+    let Some(x) = bad else {
         return Ok(());
-    }
+    };
+    let problem = if x.is_finite() {
+        format!(
+            "function `{}` would contain the constant {x:e}, beyond the range of a 32-bit float (3.4e38): the numbers in the URDF are too large for an f32 module",
+            spec.name
+        )
+    } else {
+        format!(
+            "function `{}` would contain a constant that overflows a 64-bit float (inf or NaN): the numbers in the URDF are too large",
+            spec.name
+        )
+    };
     Err(GenerateError::new(
         &model.source,
         "robot",
         GenerateErrorKind::NonFinite,
-        format!(
-            "function `{}` would contain a constant that overflows a 64-bit float (inf or NaN): the numbers in the URDF are too large",
-            spec.name
-        ),
+        problem,
     ))
 }
 
@@ -241,6 +254,23 @@ impl Lowered<'_> {
                 .expect("input of a declared argument");
             args[pos][input.index as usize]
         }))
+    }
+}
+
+impl Lowered<'_> {
+    /// Function `name` as a [`Tape`](crate::tape::Tape): its operations as the
+    /// module emits them (with the generator's default `fast_trig` unless
+    /// `fast_trig` says otherwise), to evaluate in `f64` or `f32`. `None` for
+    /// an unknown name.
+    pub fn tape(&self, name: &str, fast_trig: bool) -> Option<crate::tape::Tape> {
+        let spec = self.specs.iter().find(|s| s.name == name)?;
+        let args: Vec<u8> = spec.args.iter().map(|a| a.id()).collect();
+        Some(crate::tape::Tape::new(
+            &self.sm.g,
+            &spec.outputs,
+            &args,
+            fast_trig,
+        ))
     }
 }
 
@@ -517,11 +547,12 @@ pub fn generate_with(
     sizes.base_params = base_params.as_ref().map_or(0, |b| b.columns.len());
     let emit_opts = EmitOptions {
         no_std: opts.no_std,
+        scalar: opts.scalar,
         max_statements: opts.max_statements,
         fast_trig: opts.fast_trig,
     };
     for spec in &specs {
-        check_constants(model, &sm, spec)?;
+        check_constants(model, &sm, spec, opts.scalar)?;
     }
     let mut items = Vec::new();
     let mut stats = Vec::new();
@@ -551,6 +582,7 @@ pub fn generate_with(
     if let Some(lanes) = opts.lanes {
         let module = crate::batch::BatchModule {
             lanes,
+            scalar: opts.scalar,
             no_std: opts.no_std,
             fast_trig: opts.fast_trig,
             sqrt: stats.iter().any(|s| s.ops.sqrt > 0),
@@ -562,12 +594,14 @@ pub fn generate_with(
         model,
         &tips.iter().map(|t| t.link.as_str()).collect::<Vec<_>>(),
         &opts.gravity,
+        opts.scalar,
     );
     if let Some(base) = &base_params {
-        constants.extend(parameter_constants(model, base));
+        constants.extend(parameter_constants(model, base, opts.scalar));
     }
     let sincos: TokenStream = if opts.fast_trig {
-        crate::emit::sincos_source()
+        opts.scalar
+            .sincos_source()
             .parse()
             .expect("sincos.rs is valid Rust")
     } else {
@@ -596,15 +630,19 @@ pub fn generate_with(
     })
 }
 
-fn f64_array(values: impl Iterator<Item = f64>) -> TokenStream {
+/// An array literal of `scalar` values; infinities (and, in an `f32` array,
+/// values beyond its range, which round to them) as `INFINITY`.
+fn float_array(scalar: ScalarType, values: impl Iterator<Item = f64>) -> TokenStream {
+    let float = scalar.ident();
     let items: Vec<TokenStream> = values
+        .map(|v| scalar.round(v))
         .map(|v| {
             if v == f64::INFINITY {
-                quote!(f64::INFINITY)
+                quote!(#float::INFINITY)
             } else if v == f64::NEG_INFINITY {
-                quote!(f64::NEG_INFINITY)
+                quote!(#float::NEG_INFINITY)
             } else {
-                f64_lit(v)
+                scalar.literal(v)
             }
         })
         .collect();
@@ -615,8 +653,10 @@ fn f64_array(values: impl Iterator<Item = f64>) -> TokenStream {
 /// `JOINTS` on a floating one, with `TOTAL_MASS`), the joints' names and
 /// limits (the URDF's moving joints, the free-flyer not counted), gravity,
 /// the tips and the mimic table.
-fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
+fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3], scalar: ScalarType) -> TokenStream {
     let floating = model.is_floating();
+    let float = scalar.ident();
+    let f64_array = |values: &mut dyn Iterator<Item = f64>| float_array(scalar, values);
     let joints: Vec<&symdyn_model::Joint> = model
         .independent_joints()
         .filter(|j| j.kind != symdyn_model::JointKind::FreeFlyer)
@@ -628,7 +668,7 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
         let nq = Literal::usize_unsuffixed(model.nq());
         let nv = Literal::usize_unsuffixed(model.nv());
         let nj = Literal::usize_unsuffixed(joints.len());
-        let mass = f64_lit(model.total_mass());
+        let mass = scalar.literal(model.total_mass());
         let sizes = quote! {
             /// Length of the configuration `q`: `[x y z, qx qy qz qw]` of the base (world
             /// frame, unit quaternion), then one coordinate per joint.
@@ -642,7 +682,7 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
         let mass = quote! {
             /// Total mass, kg.
             #lints
-            pub const TOTAL_MASS: f64 = #mass;
+            pub const TOTAL_MASS: #float = #mass;
         };
         (sizes, quote!(JOINTS), " of the joints", "world", mass)
     } else {
@@ -658,21 +698,26 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
         .iter()
         .map(|j| Literal::string(j.kind.as_str()))
         .collect();
-    let q_min = f64_array(joints.iter().map(|j| j.lower));
-    let q_max = f64_array(joints.iter().map(|j| j.upper));
-    let vel = f64_array(joints.iter().map(|j| j.velocity_limit));
-    let eff = f64_array(joints.iter().map(|j| j.effort_limit));
+    let q_min = f64_array(&mut joints.iter().map(|j| j.lower));
+    let q_max = f64_array(&mut joints.iter().map(|j| j.upper));
+    let vel = f64_array(&mut joints.iter().map(|j| j.velocity_limit));
+    let eff = f64_array(&mut joints.iter().map(|j| j.effort_limit));
     let q_min_doc = format!(" Lower position limits{of}; `-INFINITY` where unbounded.");
     let q_max_doc = format!(" Upper position limits{of}; `INFINITY` where unbounded.");
     let gravity_doc = format!(" Gravity the dynamics were generated for, {frame} frame, m/s².");
-    let mimic = mimic_table(model);
-    let grav = f64_array(gravity.iter().copied());
+    let mimic = mimic_table(model, scalar);
+    let grav = f64_array(&mut gravity.iter().copied());
+    let scalar_doc = format!(
+        " The float type of every argument, result and constant of this module (`{scalar}`)."
+    );
     let robot = Literal::string(&model.name);
     let tip_lits: Vec<Literal> = tips.iter().map(|t| Literal::string(t)).collect();
     let ntips = Literal::usize_unsuffixed(tips.len());
     quote! {
         /// The URDF robot name.
         pub const ROBOT_NAME: &str = #robot;
+        #[doc = #scalar_doc]
+        pub type Scalar = #float;
         #sizes
         /// Joint names in model order (depth-first from the root, URDF child order).
         pub const JOINT_NAMES: [&str; #len] = [#(#names),*];
@@ -680,20 +725,20 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
         pub const JOINT_TYPES: [&str; #len] = [#(#kinds),*];
         #[doc = #q_min_doc]
         #lints
-        pub const Q_MIN: [f64; #len] = #q_min;
+        pub const Q_MIN: [#float; #len] = #q_min;
         #[doc = #q_max_doc]
         #lints
-        pub const Q_MAX: [f64; #len] = #q_max;
+        pub const Q_MAX: [#float; #len] = #q_max;
         /// Velocity limits from the URDF; `INFINITY` where not given.
         #lints
-        pub const VELOCITY_LIMIT: [f64; #len] = #vel;
+        pub const VELOCITY_LIMIT: [#float; #len] = #vel;
         /// Effort limits from the URDF; `INFINITY` where not given.
         #lints
-        pub const EFFORT_LIMIT: [f64; #len] = #eff;
+        pub const EFFORT_LIMIT: [#float; #len] = #eff;
         #mass
         #[doc = #gravity_doc]
         #lints
-        pub const GRAVITY: [f64; 3] = #grav;
+        pub const GRAVITY: [#float; 3] = #grav;
         /// Tip links: `fk`/`jacobian` are for the first.
         pub const TIP_LINKS: [&str; #ntips] = [#(#tip_lits),*];
         #mimic
@@ -701,17 +746,18 @@ fn constants(model: &Model, tips: &[&str], gravity: &[f64; 3]) -> TokenStream {
 }
 
 /// The constants of the parametric family.
-fn parameter_constants(model: &Model, base: &BaseParams) -> TokenStream {
+fn parameter_constants(model: &Model, base: &BaseParams, scalar: ScalarType) -> TokenStream {
+    let float = scalar.ident();
     let bodies = Literal::usize_unsuffixed(model.bodies());
-    let params = f64_array(crate::params::model_params(model).into_iter());
+    let params = float_array(scalar, crate::params::model_params(model).into_iter());
     let count = Literal::usize_unsuffixed(base.columns.len());
     let names: Vec<Literal> = base.names.iter().map(|n| Literal::string(n)).collect();
     let rows: Vec<TokenStream> = base
         .map
         .iter()
-        .map(|row| f64_array(row.iter().copied()))
+        .map(|row| float_array(scalar, row.iter().copied()))
         .collect();
-    let threshold = f64_lit(crate::params::BASE_PARAM_THRESHOLD);
+    let threshold = crate::emit::f64_lit(crate::params::BASE_PARAM_THRESHOLD);
     let lints = quote!(#[allow(clippy::all, clippy::pedantic, clippy::nursery)]);
     quote! {
         /// Moving bodies (fixed joints merged): one per joint, mimic joints included.
@@ -721,7 +767,7 @@ fn parameter_constants(model: &Model, base: &BaseParams) -> TokenStream {
         /// the body frame's origin in body axes. `regressor(..) · PARAMS` is
         /// `inverse_dynamics(..)`.
         #lints
-        pub const PARAMS: [f64; 10 * BODIES] = #params;
+        pub const PARAMS: [#float; 10 * BODIES] = #params;
         /// Number of base parameters: the identifiable combinations of `PARAMS`
         /// (numerical rank of the stacked regressor, pivots above
         #[doc = concat!(" ", stringify!(#threshold), " of the largest).")]
@@ -730,19 +776,20 @@ fn parameter_constants(model: &Model, base: &BaseParams) -> TokenStream {
         pub const BASE_PARAMS: [&str; BASE_PARAM_COUNT] = [#(#names),*];
         /// `β = BASE_MAP · π`: the base parameters of parameters `π`.
         #lints
-        pub const BASE_MAP: [[f64; 10 * BODIES]; BASE_PARAM_COUNT] = [#(#rows),*];
+        pub const BASE_MAP: [[#float; 10 * BODIES]; BASE_PARAM_COUNT] = [#(#rows),*];
     }
 }
 
 /// `MIMIC`, for models with mimic joints: which joints follow which.
-fn mimic_table(model: &Model) -> TokenStream {
+fn mimic_table(model: &Model, scalar: ScalarType) -> TokenStream {
+    let float = scalar.ident();
     let rows: Vec<TokenStream> = model
         .mimic_joints()
         .filter_map(|j| {
             let m = j.mimic.as_ref()?;
             let name = Literal::string(&j.name);
             let source = Literal::string(&model.joints[m.joint].name);
-            let (a, b) = (f64_lit(m.multiplier), f64_lit(m.offset));
+            let (a, b) = (scalar.literal(m.multiplier), scalar.literal(m.offset));
             Some(quote!((#name, #source, #a, #b)))
         })
         .collect();
@@ -757,7 +804,7 @@ fn mimic_table(model: &Model) -> TokenStream {
         /// the independent joints (`M_r = Sᵀ M S`, `τ_r = Sᵀ τ`): a mimic joint's
         /// torque reaches its source's entry of `τ` times the multiplier.
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
-        pub const MIMIC: [(&str, &str, f64, f64); #n] = [#(#rows),*];
+        pub const MIMIC: [(&str, &str, #float, #float); #n] = [#(#rows),*];
     }
 }
 
@@ -781,7 +828,7 @@ fn header(
         comment_safe(&model.name)
     ));
     h.push_str(&format!(
-        "// Options: tips [{}], gravity [{}, {}, {}], no_std {}, dynamics {}, fast_trig {}, max_statements {}\n",
+        "// Options: tips [{}], gravity [{}, {}, {}], scalar {}, no_std {}, dynamics {}, fast_trig {}, max_statements {}\n",
         tips.iter()
             .map(|t| comment_safe(t))
             .collect::<Vec<_>>()
@@ -789,6 +836,7 @@ fn header(
         opts.gravity[0],
         opts.gravity[1],
         opts.gravity[2],
+        opts.scalar,
         opts.no_std,
         opts.dynamics,
         opts.fast_trig,

@@ -3,7 +3,8 @@
 //! lanes, so that they are tested.
 //!
 //! Every operation is a loop over the lanes doing, lane by lane, exactly the
-//! `f64` operation the scalar code does: LLVM turns the loops into packed
+//! `f64` operation the scalar code does (an `f32` module's template is this
+//! text with `f64` and `u64` read as `f32` and `u32`, see [`crate::batch`]): LLVM turns the loops into packed
 //! instructions, and lane `k` is bit-identical to the scalar function of
 //! lane `k`'s inputs. A SIMD crate would do the same arithmetic but make
 //! generated modules depend on it; BENCHMARKS.md ("Batched evaluation") has
@@ -213,8 +214,9 @@ fn sincos(x: V) -> (V, V) {
         let (sb, cb) = (s.to_bits(), c.to_bits());
         let sin_bits = (sb & !swap) | (cb & swap);
         let cos_bits = (cb & !swap) | (sb & swap);
-        sin[i] = f64::from_bits(sin_bits ^ ((q & 2) << 62));
-        cos[i] = f64::from_bits(cos_bits ^ ((q.wrapping_add(1) & 2) << 62));
+        // Bit 1 of the quadrant shifted to the sign bit.
+        sin[i] = f64::from_bits(sin_bits ^ ((q & 2) << (u64::BITS - 2)));
+        cos[i] = f64::from_bits(cos_bits ^ ((q.wrapping_add(1) & 2) << (u64::BITS - 2)));
     }
     (V(sin), V(cos))
 }

@@ -18,7 +18,8 @@
 //!   [`christoffel`]: Γ by symbolic differentiation of `M`;
 //! - [`functions`]: the table of generated functions, each with its
 //!   [`signature`] and builder;
-//! - [`emit`]: expressions → Rust syntax trees; [`mod@generate`]: the whole
+//! - [`emit`]: expressions → Rust syntax trees, in the float type of
+//!   [`float`] (`f64`, or `f32` for single-precision FPUs); [`mod@generate`]: the whole
 //!   module (validation, the loop over the table, header, constants);
 //! - [`options`]: every option of generation declared once, from which come
 //!   [`Options`], [`Setting`], the [`Builder`]'s setters and the command line's flags;
@@ -51,6 +52,7 @@ pub mod emit;
 pub mod energy;
 pub mod error;
 pub mod expr;
+pub mod float;
 pub mod floating_coriolis;
 pub mod forward_dynamics;
 pub mod functions;
@@ -64,6 +66,7 @@ pub mod rnea_derivatives;
 pub mod scalar;
 pub mod signature;
 pub mod sincos;
+pub mod tape;
 
 // The `sincos`, `sincos_kernel` and `sincos_outlined` that modules carry with
 // `fast_trig` on, compiled from the very text that is emitted
@@ -73,6 +76,7 @@ include!("sincos_kernel.rs");
 
 pub use builder::{BuildError, Builder};
 pub use error::{GenerateError, GenerateErrorKind, Remedy};
+pub use float::ScalarType;
 pub use functions::{BaseParams, FormulationChoice, Function, FunctionDef, Lowering, Needs, Scope};
 pub use generate::{
     CoriolisChoice, CoriolisForm, GENERATOR_VERSION, Generated, Lowered, Options, generate,

@@ -214,6 +214,34 @@ macro_rules! option_table {
                 }
             }
 
+            /// The float type of the module: every argument, result, constant and
+            /// operation in `f64` (the default) or `f32`, for FPUs without double
+            /// precision. An `f32` module carries a single-precision `sincos` and
+            /// uses `libm`'s `f32` functions (`sqrtf`) under `no_std`.
+            scalar: $crate::ScalarType {
+                default $crate::ScalarType::F64;
+                setting Scalar "Options::scalar";
+                builder {
+                    "Builder::scalar(ScalarType::F32)"
+                    /// The module's float type: [`ScalarType::F64`](crate::ScalarType::F64) (default) or
+                    /// [`ScalarType::F32`](crate::ScalarType::F32), every operation in single precision.
+                    fn scalar(scalar: $crate::ScalarType) set scalar;
+                }
+                golden { "f32" |o| o.scalar = $crate::ScalarType::F32 }
+                cli {
+                    "--scalar f32"
+                    #[arg(long, value_name = "TYPE", default_value = "f64", value_parser = $crate::options::parse_scalar)]
+                    scalar: $crate::ScalarType => |o, v| o.scalar = v;
+                    generate {
+                        /// Float type of the module: f64 (default) or f32 (every argument, result,
+                        /// constant and operation in single precision, for FPUs without f64).
+                    }
+                    info {
+                        /// Float type to count for: f64 (default) or f32.
+                    }
+                }
+            }
+
             /// Emit dynamics (M, Γ, C, g, ID, FD, energies), not only kinematics.
             dynamics: bool {
                 default true;
@@ -585,6 +613,14 @@ pub fn parse_lanes(s: &str) -> Result<usize, String> {
     check_lanes(l)
 }
 
+/// [`Options::scalar`] from text: `f64` or `f32`.
+///
+/// # Errors
+/// Any other name.
+pub fn parse_scalar(s: &str) -> Result<crate::ScalarType, String> {
+    s.parse()
+}
+
 /// A [`Function`] by name, trimmed, so that a list written
 /// `"christoffel, coriolis_matrix"` splits as well as without the space.
 ///
@@ -600,7 +636,7 @@ mod tests {
 
     #[test]
     fn every_option_has_one_setting_and_its_words() {
-        assert_eq!(Setting::ALL.len(), 13);
+        assert_eq!(Setting::ALL.len(), 14);
         for &s in Setting::ALL {
             assert!(s.option_words().starts_with("Options::"), "{s:?}");
             assert!(s.option_words()[9..].starts_with(s.field()), "{s:?}");
