@@ -23,7 +23,10 @@
 //!   module (validation, the loop over the table, header, constants);
 //! - [`options`]: every option of generation declared once, from which come
 //!   [`Options`], [`Setting`], the [`Builder`]'s setters and the command line's flags;
-//! - [`Builder`]: the `build.rs` entry point; [`GenerateError`]: its errors.
+//! - [`Builder`]: the `build.rs` entry point; [`GenerateError`]: its errors;
+//! - [`tape`]: a function's operations evaluated in `f64` or `f32` as
+//!   emitted, with a running error bound; [`precision`]: the study of `f32`
+//!   modules against `f64` on random states.
 //!
 //! ```
 //! use symdyn_codegen::{generate, Options};
@@ -61,6 +64,7 @@ pub mod kinematics;
 mod lanes;
 pub mod options;
 pub mod params;
+pub mod precision;
 pub mod rnea;
 pub mod rnea_derivatives;
 pub mod scalar;

@@ -41,7 +41,7 @@ fn sincos_kernel(x: f32) -> (f32, f32, f32) {
 }
 
 /// [`sincos`] kept out of line, for the functions large enough to be split
-/// and those that take more than 8 angles (see the `f64` module's).
+/// and those that take more than 8 angles, as in double-precision modules.
 #[allow(clippy::all, clippy::pedantic, clippy::nursery, dead_code)]
 #[inline(never)]
 fn sincos_outlined(x: f32) -> (f32, f32) {

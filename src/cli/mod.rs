@@ -14,6 +14,7 @@ mod ik;
 mod ilqr;
 mod info;
 mod plot;
+mod precision;
 mod progress;
 mod robot;
 mod simulate;
@@ -47,6 +48,8 @@ enum Command {
     Ilqr(ilqr::IlqrArgs),
     /// Drop the floating-base quadruped: free fall, momentum and energy against physics.
     Drop(drop::DropArgs),
+    /// How accurate f32 modules are: each function in f32 against f64 on random states.
+    Precision(precision::PrecisionArgs),
 }
 
 /// `--coriolis`: how the Coriolis matrix is formed.
@@ -161,5 +164,6 @@ fn run_command(cli: Cli) -> Result<(), CliError> {
         Command::Simulate(a) => simulate::run(a),
         Command::Identify(a) => identify::run(a),
         Command::Ilqr(a) => ilqr::run(a),
+        Command::Precision(a) => precision::run(a),
     }
 }
