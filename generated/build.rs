@@ -36,6 +36,18 @@ fn main() {
             std::process::exit(1);
         }
     }
+    // The UR5e in single precision, with an 8-lane batch (eight f32 fill an
+    // AVX2 register): the f32 controllers (`circle --controller-scalar f32`),
+    // the tests of f32 against f64 and the f32 benches.
+    if let Err(e) = symdyn_codegen::Builder::new("robots/ur5e.urdf")
+        .module_name("ur5e_f32")
+        .scalar(symdyn_codegen::ScalarType::F32)
+        .lanes(8)
+        .generate()
+    {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
     // The same UR5e with every function split into parts of at most 64
     // statements: tests check it is bit-identical to the unsplit module, which
     // exercises the splitting that large robots rely on.

@@ -670,3 +670,23 @@ fn coriolis_forms_are_counted_chosen_and_named() {
     // The Christoffel form, named or chosen, adds no header line.
     assert_eq!(header(&["--coriolis", "christoffel"]), "");
 }
+
+#[test]
+fn scalar_types_are_f64_or_f32() {
+    let (out, _) = run(&["generate", "--robot", "planar2r", "--scalar", "f32"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let src = stdout(&out);
+    assert!(
+        src.contains("pub fn fk(q: &[f32; DOF]) -> [[f32; 4]; 4]"),
+        "{src}"
+    );
+    assert!(
+        src.contains("scalar f32, no_std false"),
+        "the header names the type"
+    );
+    assert!(!src.contains("f64"));
+    fails_with(
+        &["generate", "--robot", "planar2r", "--scalar", "f16"],
+        &["--scalar", "f16", "f32"],
+    );
+}

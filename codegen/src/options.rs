@@ -236,9 +236,6 @@ macro_rules! option_table {
                         /// Float type of the module: f64 (default) or f32 (every argument, result,
                         /// constant and operation in single precision, for FPUs without f64).
                     }
-                    info {
-                        /// Float type to count for: f64 (default) or f32.
-                    }
                 }
             }
 

@@ -67,6 +67,15 @@ pub mod panda_lanes {
     include!(concat!(env!("OUT_DIR"), "/panda_lanes.rs"));
 }
 
+/// The UR5e in single precision (`Builder::scalar(ScalarType::F32)`, `symdyn
+/// generate --scalar f32`): every argument, result, constant and operation
+/// in `f32`, for controllers on FPUs without double precision, with an
+/// 8-lane `batch` submodule (`[f32; 8]` rows, one AVX2 register). `symdyn
+/// precision` reports its accuracy against [`ur5e`].
+pub mod ur5e_f32 {
+    include!(concat!(env!("OUT_DIR"), "/ur5e_f32.rs"));
+}
+
 /// The UR5e module generated with every function split into `#[inline(never)]`
 /// parts of at most 64 statements (a test of the splitting; use [`ur5e`]).
 #[doc(hidden)]
