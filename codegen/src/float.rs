@@ -14,6 +14,22 @@ use quote::{format_ident, quote};
 
 /// The floating-point type of an emitted module's arguments, results,
 /// constants and arithmetic.
+///
+/// ```
+/// use symdyn_codegen::{Options, ScalarType, generate};
+/// let urdf = r#"<robot name="one">
+///   <link name="base"/>
+///   <link name="arm"><inertial><mass value="1"/>
+///     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+///   <joint name="j" type="continuous">
+///     <parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+///   </joint></robot>"#;
+/// let model = symdyn_model::Model::from_urdf_str(urdf, "one.urdf").unwrap();
+/// let opts = Options { scalar: ScalarType::F32, ..Options::default() };
+/// let module = generate(&model, &opts).unwrap();
+/// assert!(module.source.contains("pub fn fk(q: &[f32; DOF]) -> [[f32; 4]; 4]"));
+/// assert!(!module.source.contains("f64"));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ScalarType {
     /// Double precision (the default).
