@@ -31,30 +31,35 @@
 //! unknown name is a compile error saying so. Everything is allocation-free
 //! and works under `#![no_std]`.
 //!
+//! The traits are implemented in the module's scalar, `$m::Scalar` (`pub
+//! type Scalar = f64;` or `f32` at the top of every emitted module): a module
+//! emitted in `f32` gives `Kinematics<N, f32>` and `Dynamics<N, f32>`, on
+//! which the controllers, the IK step and the simulator step run in `f32`.
+//!
 //! [`Kinematics`]: crate::Kinematics
 //! [`Dynamics`]: crate::Dynamics
 
-use crate::robot::{JointMatrix, JointVector};
+use crate::robot::{JointMatrix, JointVector, Real};
 
 /// The mass matrix from inverse dynamics: column `j` is
 /// `ID(q, 0, e_j) − ID(q, 0, 0)` (`n + 1` calls), symmetrised.
-pub fn mass_matrix_from_inverse_dynamics<const N: usize>(
-    q: &[f64; N],
-    inverse_dynamics: impl Fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
-) -> JointMatrix<N> {
-    let zero = [0.0; N];
+pub fn mass_matrix_from_inverse_dynamics<const N: usize, T: Real>(
+    q: &[T; N],
+    inverse_dynamics: impl Fn(&[T; N], &[T; N], &[T; N]) -> [T; N],
+) -> JointMatrix<N, T> {
+    let zero = [T::zero(); N];
     let bias = inverse_dynamics(q, &zero, &zero);
-    let mut m = JointMatrix::<N>::zeros();
-    let mut e = [0.0; N];
+    let mut m = JointMatrix::<N, T>::zeros();
+    let mut e = [T::zero(); N];
     for j in 0..N {
-        e[j] = 1.0;
+        e[j] = T::one();
         let column = inverse_dynamics(q, &zero, &e);
-        e[j] = 0.0;
+        e[j] = T::zero();
         for i in 0..N {
             m[(i, j)] = column[i] - bias[i];
         }
     }
-    (m + m.transpose()) * 0.5
+    (m + m.transpose()) * T::of_f64(0.5)
 }
 
 /// The Coriolis matrix `C(q, q̇)` of the Christoffel form,
@@ -65,18 +70,18 @@ pub fn mass_matrix_from_inverse_dynamics<const N: usize>(
 /// `C(q, q̇) e_j = B(e_j, q̇)`. By polarisation,
 /// `B(s e_j, q̇) = (c(s e_j + q̇) − c(s e_j − q̇)) / 4`, in which `g` cancels;
 /// `s = |q̇|∞` keeps both arguments of one size.
-pub fn coriolis_matrix_from_inverse_dynamics<const N: usize>(
-    q: &[f64; N],
-    qd: &[f64; N],
-    inverse_dynamics: impl Fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
-) -> JointMatrix<N> {
-    let mut c = JointMatrix::<N>::zeros();
-    if qd.iter().all(|v| *v == 0.0) {
+pub fn coriolis_matrix_from_inverse_dynamics<const N: usize, T: Real>(
+    q: &[T; N],
+    qd: &[T; N],
+    inverse_dynamics: impl Fn(&[T; N], &[T; N], &[T; N]) -> [T; N],
+) -> JointMatrix<N, T> {
+    let mut c = JointMatrix::<N, T>::zeros();
+    if qd.iter().all(|v| *v == T::zero()) {
         return c;
     }
     // NaN in q̇ is carried into the result by the calls below.
-    let s = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let zero = [0.0; N];
+    let s = qd.iter().fold(T::zero(), |m, v| m.max(v.abs()));
+    let zero = [T::zero(); N];
     for j in 0..N {
         let mut plus = *qd;
         let mut minus = qd.map(|v| -v);
@@ -85,7 +90,7 @@ pub fn coriolis_matrix_from_inverse_dynamics<const N: usize>(
         let cp = inverse_dynamics(q, &plus, &zero);
         let cm = inverse_dynamics(q, &minus, &zero);
         for i in 0..N {
-            c[(i, j)] = (cp[i] - cm[i]) / (4.0 * s);
+            c[(i, j)] = (cp[i] - cm[i]) / (T::of_f64(4.0) * s);
         }
     }
     c
@@ -93,13 +98,13 @@ pub fn coriolis_matrix_from_inverse_dynamics<const N: usize>(
 
 /// `q̈ = M⁻¹ rhs` by Cholesky; NaN in every entry when `M` is not positive
 /// definite (a simulation then stops with [`SimError::NonFinite`](crate::simulate::SimError::NonFinite)).
-pub fn solve_mass_matrix<const N: usize>(
-    m: &JointMatrix<N>,
-    rhs: &JointVector<N>,
-) -> JointVector<N> {
+pub fn solve_mass_matrix<const N: usize, T: Real>(
+    m: &JointMatrix<N, T>,
+    rhs: &JointVector<N, T>,
+) -> JointVector<N, T> {
     match m.cholesky() {
         Some(c) => c.solve(rhs),
-        None => JointVector::repeat(f64::NAN),
+        None => JointVector::repeat(T::of_f64(f64::NAN)),
     }
 }
 
@@ -155,18 +160,18 @@ macro_rules! impl_generated_robot {
 #[macro_export]
 macro_rules! impl_generated_derivatives {
     ($name:ident => $m:ident) => {
-        impl $crate::linearize::DynamicsDerivatives<{ $m::DOF }> for $name {
+        impl $crate::linearize::DynamicsDerivatives<{ $m::DOF }, $m::Scalar> for $name {
             #[inline]
             fn forward_dynamics_derivatives(
                 &self,
-                q: &$crate::JointVector<{ $m::DOF }>,
-                qd: &$crate::JointVector<{ $m::DOF }>,
-                tau: &$crate::JointVector<{ $m::DOF }>,
-            ) -> $crate::linearize::ForwardDynamicsDerivatives<{ $m::DOF }> {
+                q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                qd: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                tau: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+            ) -> $crate::linearize::ForwardDynamicsDerivatives<{ $m::DOF }, $m::Scalar> {
                 let (q, qd, tau) = (&q.data.0[0], &qd.data.0[0], &tau.data.0[0]);
                 let (dq, dqd, dtau) = $m::forward_dynamics_derivatives(q, qd, tau);
-                let m = |a: &[[f64; $m::DOF]; $m::DOF]| {
-                    $crate::JointMatrix::<{ $m::DOF }>::from_fn(|i, j| a[i][j])
+                let m = |a: &[[$m::Scalar; $m::DOF]; $m::DOF]| {
+                    $crate::JointMatrix::<{ $m::DOF }, $m::Scalar>::from_fn(|i, j| a[i][j])
                 };
                 $crate::linearize::ForwardDynamicsDerivatives {
                     qdd: $m::forward_dynamics(q, qd, tau).into(),
@@ -242,21 +247,21 @@ macro_rules! __symdyn_require {
 #[macro_export]
 macro_rules! __symdyn_kinematics {
     ($name:ident, $m:ident, $skips:tt) => {
-        impl $crate::Kinematics<{ $m::DOF }> for $name {
+        impl $crate::Kinematics<{ $m::DOF }, $m::Scalar> for $name {
             #[inline]
             fn joint_names(&self) -> [&str; $m::DOF] {
                 $m::JOINT_NAMES
             }
             #[inline]
-            fn q_min(&self) -> $crate::JointVector<{ $m::DOF }> {
+            fn q_min(&self) -> $crate::JointVector<{ $m::DOF }, $m::Scalar> {
                 $crate::JointVector::from($m::Q_MIN)
             }
             #[inline]
-            fn q_max(&self) -> $crate::JointVector<{ $m::DOF }> {
+            fn q_max(&self) -> $crate::JointVector<{ $m::DOF }, $m::Scalar> {
                 $crate::JointVector::from($m::Q_MAX)
             }
             #[inline]
-            fn fk(&self, q: &$crate::JointVector<{ $m::DOF }>) -> $crate::RigidTransform {
+            fn fk(&self, q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>) -> $crate::RigidTransform<$m::Scalar> {
                 $crate::__symdyn_if_skipped!(fk $skips {
                     $crate::__symdyn_require!($skips fk_jacobian;
                         "impl_generated_robot!: fk and fk_jacobian are both skipped; Kinematics needs one of them";
@@ -266,7 +271,7 @@ macro_rules! __symdyn_kinematics {
                 })
             }
             #[inline]
-            fn jacobian(&self, q: &$crate::JointVector<{ $m::DOF }>) -> $crate::Jacobian<{ $m::DOF }> {
+            fn jacobian(&self, q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>) -> $crate::Jacobian<{ $m::DOF }, $m::Scalar> {
                 let j = $crate::__symdyn_if_skipped!(jacobian $skips {
                     $crate::__symdyn_require!($skips fk_jacobian;
                         "impl_generated_robot!: jacobian and fk_jacobian are both skipped; Kinematics needs one of them";
@@ -279,12 +284,12 @@ macro_rules! __symdyn_kinematics {
             #[inline]
             fn fk_jacobian(
                 &self,
-                q: &$crate::JointVector<{ $m::DOF }>,
-            ) -> ($crate::RigidTransform, $crate::Jacobian<{ $m::DOF }>) {
+                q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+            ) -> ($crate::RigidTransform<$m::Scalar>, $crate::Jacobian<{ $m::DOF }, $m::Scalar>) {
                 $crate::__symdyn_if_skipped!(fk_jacobian $skips {
                     (
-                        <Self as $crate::Kinematics<{ $m::DOF }>>::fk(self, q),
-                        <Self as $crate::Kinematics<{ $m::DOF }>>::jacobian(self, q),
+                        <Self as $crate::Kinematics<{ $m::DOF }, $m::Scalar>>::fk(self, q),
+                        <Self as $crate::Kinematics<{ $m::DOF }, $m::Scalar>>::jacobian(self, q),
                     )
                 } {
                     let (t, j) = $m::fk_jacobian(&q.data.0[0]);
@@ -302,9 +307,9 @@ macro_rules! __symdyn_kinematics {
 #[macro_export]
 macro_rules! __symdyn_dynamics {
     ($name:ident, $m:ident, $skips:tt) => {
-        impl $crate::Dynamics<{ $m::DOF }> for $name {
+        impl $crate::Dynamics<{ $m::DOF }, $m::Scalar> for $name {
             #[inline]
-            fn mass_matrix(&self, q: &$crate::JointVector<{ $m::DOF }>) -> $crate::JointMatrix<{ $m::DOF }> {
+            fn mass_matrix(&self, q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>) -> $crate::JointMatrix<{ $m::DOF }, $m::Scalar> {
                 $crate::__symdyn_if_skipped!(mass_matrix $skips {
                     $crate::__symdyn_require!($skips inverse_dynamics;
                         "impl_generated_robot!: mass_matrix and inverse_dynamics are both skipped; Dynamics needs one of them";
@@ -315,7 +320,7 @@ macro_rules! __symdyn_dynamics {
                 })
             }
             #[inline]
-            fn gravity(&self, q: &$crate::JointVector<{ $m::DOF }>) -> $crate::JointVector<{ $m::DOF }> {
+            fn gravity(&self, q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>) -> $crate::JointVector<{ $m::DOF }, $m::Scalar> {
                 $crate::__symdyn_if_skipped!(gravity $skips {
                     $crate::__symdyn_require!($skips inverse_dynamics;
                         "impl_generated_robot!: gravity and inverse_dynamics are both skipped; Dynamics needs one of them";
@@ -330,9 +335,9 @@ macro_rules! __symdyn_dynamics {
             #[inline]
             fn coriolis_matrix(
                 &self,
-                q: &$crate::JointVector<{ $m::DOF }>,
-                qd: &$crate::JointVector<{ $m::DOF }>,
-            ) -> $crate::JointMatrix<{ $m::DOF }> {
+                q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                qd: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+            ) -> $crate::JointMatrix<{ $m::DOF }, $m::Scalar> {
                 $crate::__symdyn_if_skipped!(coriolis_matrix $skips {
                     $crate::__symdyn_require!($skips inverse_dynamics;
                         "impl_generated_robot!: coriolis_matrix and inverse_dynamics are both skipped; Dynamics needs one of them";
@@ -351,10 +356,10 @@ macro_rules! __symdyn_dynamics {
             #[inline]
             fn inverse_dynamics(
                 &self,
-                q: &$crate::JointVector<{ $m::DOF }>,
-                qd: &$crate::JointVector<{ $m::DOF }>,
-                qdd: &$crate::JointVector<{ $m::DOF }>,
-            ) -> $crate::JointVector<{ $m::DOF }> {
+                q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                qd: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                qdd: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+            ) -> $crate::JointVector<{ $m::DOF }, $m::Scalar> {
                 $crate::__symdyn_if_skipped!(inverse_dynamics $skips {
                     $crate::__symdyn_require!($skips mass_matrix coriolis_matrix gravity;
                         "impl_generated_robot!: inverse_dynamics is skipped, and so is one of mass_matrix, coriolis_matrix, gravity, which deriving it needs";
@@ -378,13 +383,13 @@ macro_rules! __symdyn_dynamics {
             #[inline]
             fn forward_dynamics(
                 &self,
-                q: &$crate::JointVector<{ $m::DOF }>,
-                qd: &$crate::JointVector<{ $m::DOF }>,
-                tau: &$crate::JointVector<{ $m::DOF }>,
-            ) -> $crate::JointVector<{ $m::DOF }> {
+                q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                qd: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                tau: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+            ) -> $crate::JointVector<{ $m::DOF }, $m::Scalar> {
                 $crate::__symdyn_if_skipped!(forward_dynamics $skips {
-                    let m = <Self as $crate::Dynamics<{ $m::DOF }>>::mass_matrix(self, q);
-                    let bias = <Self as $crate::Dynamics<{ $m::DOF }>>::inverse_dynamics(
+                    let m = <Self as $crate::Dynamics<{ $m::DOF }, $m::Scalar>>::mass_matrix(self, q);
+                    let bias = <Self as $crate::Dynamics<{ $m::DOF }, $m::Scalar>>::inverse_dynamics(
                         self,
                         q,
                         qd,
@@ -398,18 +403,18 @@ macro_rules! __symdyn_dynamics {
             #[inline]
             fn kinetic_energy(
                 &self,
-                q: &$crate::JointVector<{ $m::DOF }>,
-                qd: &$crate::JointVector<{ $m::DOF }>,
-            ) -> f64 {
+                q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+                qd: &$crate::JointVector<{ $m::DOF }, $m::Scalar>,
+            ) -> $m::Scalar {
                 $crate::__symdyn_if_skipped!(kinetic_energy $skips {
-                    let m = <Self as $crate::Dynamics<{ $m::DOF }>>::mass_matrix(self, q);
+                    let m = <Self as $crate::Dynamics<{ $m::DOF }, $m::Scalar>>::mass_matrix(self, q);
                     0.5 * qd.dot(&(m * qd))
                 } {
                     $m::kinetic_energy(&q.data.0[0], &qd.data.0[0])
                 })
             }
             #[inline]
-            fn potential_energy(&self, q: &$crate::JointVector<{ $m::DOF }>) -> f64 {
+            fn potential_energy(&self, q: &$crate::JointVector<{ $m::DOF }, $m::Scalar>) -> $m::Scalar {
                 $crate::__symdyn_if_skipped!(potential_energy $skips {
                     compile_error!("impl_generated_robot!: potential_energy is skipped; Dynamics needs it and it cannot be derived from the other functions: keep it, or use the `kinematics_only` form")
                 } {

@@ -104,7 +104,7 @@ pub use generic::GenericRobot;
 pub use ik::{IkError, IkSolution, IkSolver};
 #[cfg(feature = "std")]
 pub use rnea::{generalized_gravity, nonlinear_effects, rnea};
-pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
+pub use robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics, Real};
 #[cfg(feature = "std")]
 pub use symdyn_model::{Base, Joint, JointKind, LinkFrame, Model, ModelError, ModelErrorKind};
 pub use symdyn_model::{Force, Inertia, Motion, RigidTransform, SpatialInertia};

@@ -31,34 +31,36 @@
 
 use nalgebra::SMatrix;
 
-use crate::robot::{Dynamics, JointMatrix, JointVector};
+use crate::robot::{Dynamics, JointMatrix, JointVector, Real};
 use crate::simulate::{Integrator, Simulator, State};
 
-/// `∂q̈/∂q`, `∂q̈/∂q̇`, `∂q̈/∂τ = M⁻¹` of forward dynamics at one state.
+/// `∂q̈/∂q`, `∂q̈/∂q̇`, `∂q̈/∂τ = M⁻¹` of forward dynamics at one state, in
+/// the robot's scalar `T` (default `f64`; the linearisation and iLQR below
+/// take `f64` robots).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ForwardDynamicsDerivatives<const N: usize> {
+pub struct ForwardDynamicsDerivatives<const N: usize, T = f64> {
     /// `q̈ = FD(q, q̇, τ)`.
-    pub qdd: JointVector<N>,
+    pub qdd: JointVector<N, T>,
     /// `∂q̈/∂q`, `[(i, j)] = ∂q̈_i/∂q_j`.
-    pub dqdd_dq: JointMatrix<N>,
+    pub dqdd_dq: JointMatrix<N, T>,
     /// `∂q̈/∂q̇`.
-    pub dqdd_dqd: JointMatrix<N>,
+    pub dqdd_dqd: JointMatrix<N, T>,
     /// `∂q̈/∂τ = M(q)⁻¹`.
-    pub dqdd_dtau: JointMatrix<N>,
+    pub dqdd_dtau: JointMatrix<N, T>,
 }
 
 /// A robot whose forward dynamics has analytical derivatives: the generated
 /// `forward_dynamics_derivatives` (modules generated with `--derivatives`,
 /// [`impl_generated_derivatives!`](crate::impl_generated_derivatives)) or the
 /// generic runtime's (`−M⁻¹ ∂ID` by the RSS 2018 recursions).
-pub trait DynamicsDerivatives<const N: usize>: Dynamics<N> {
+pub trait DynamicsDerivatives<const N: usize, T: Real = f64>: Dynamics<N, T> {
     /// `q̈` and its derivatives at `(q, q̇, τ)`.
     fn forward_dynamics_derivatives(
         &self,
-        q: &JointVector<N>,
-        qd: &JointVector<N>,
-        tau: &JointVector<N>,
-    ) -> ForwardDynamicsDerivatives<N>;
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+        tau: &JointVector<N, T>,
+    ) -> ForwardDynamicsDerivatives<N, T>;
 }
 
 /// The Jacobians of one simulation step `(q, q̇) ↦ (q', q̇')` under a constant

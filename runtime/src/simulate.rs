@@ -17,6 +17,12 @@
 //! A step allocates nothing; recording is the caller's business through the
 //! observer callback (or [`Simulator::record`], which preallocates).
 //!
+//! The state, torques and settings are in the plant's scalar `T` (`f64`
+//! unless named; a plant implementing `Dynamics<N, f32>` is simulated in
+//! `f32`, for a plant model on the controller's own single-precision FPU).
+//! Time is `f64` whatever `T` is (see [`Controller`]), and errors report
+//! their values widened to `f64` (exact).
+//!
 //! ```
 //! use symdyn_runtime::simulate::{SimConfig, Simulator, State};
 //! # use symdyn_runtime::{Dynamics, JointVector, Kinematics, JointMatrix, Jacobian, RigidTransform};
@@ -53,7 +59,7 @@ use alloc::vec::Vec;
 use crate::control::Controller;
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
-use crate::robot::{Dynamics, JointVector};
+use crate::robot::{Dynamics, JointVector, Real};
 
 /// Time integration scheme.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -80,8 +86,9 @@ impl Integrator {
 
 /// Simulation settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SimConfig<const N: usize> {
-    /// Fixed step, s (default 1e-3: 1 kHz, the control rate too).
+pub struct SimConfig<const N: usize, T = f64> {
+    /// Fixed step, s (default 1e-3: 1 kHz, the control rate too). Always
+    /// `f64`, like time; a step converts it to `T`.
     pub dt: f64,
     /// Integration scheme (default RK4).
     pub integrator: Integrator,
@@ -89,45 +96,45 @@ pub struct SimConfig<const N: usize> {
     /// Default zero. The explicit integrators need `b_i · dt / m_i ≲ 2`
     /// (`m_i` the joint's effective inertia) to stay stable: a UR5e's wrist 3
     /// (`m ≈ 2.6e-4 kg·m²`) tolerates `b ≲ 0.5` at 1 kHz.
-    pub damping: JointVector<N>,
+    pub damping: JointVector<N, T>,
     /// Symmetric torque limits `|τ_i| ≤ limit_i` applied to the controller's
     /// command (`None`: unlimited, the default). Use `f64::INFINITY` for an
     /// unlimited joint.
-    pub torque_limit: Option<JointVector<N>>,
+    pub torque_limit: Option<JointVector<N, T>>,
     /// Divergence bound on every `|q̇_i|` (rad/s); exceeding it stops the run
     /// with [`SimError::Diverged`]. Default 1000 rad/s: far above any rating
     /// (a UR5e joint is rated π rad/s, yet its light wrist whips to ~120 rad/s
     /// when the unforced arm falls), and where `ω·dt = 1` at 1 kHz, so no
     /// fixed-step result means anything beyond it.
-    pub max_speed: f64,
+    pub max_speed: T,
 }
 
-impl<const N: usize> Default for SimConfig<N> {
+impl<const N: usize, T: Real> Default for SimConfig<N, T> {
     fn default() -> Self {
         Self {
             dt: 1e-3,
             integrator: Integrator::Rk4,
             damping: JointVector::zeros(),
             torque_limit: None,
-            max_speed: 1000.0,
+            max_speed: T::of_f64(1000.0),
         }
     }
 }
 
 /// The simulated state at time `t`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State<const N: usize> {
-    /// Time, s.
+pub struct State<const N: usize, T = f64> {
+    /// Time, s (`f64` whatever `T` is).
     pub t: f64,
     /// Joint positions.
-    pub q: JointVector<N>,
+    pub q: JointVector<N, T>,
     /// Joint velocities.
-    pub qd: JointVector<N>,
+    pub qd: JointVector<N, T>,
 }
 
-impl<const N: usize> State<N> {
+impl<const N: usize, T: Real> State<N, T> {
     /// At `q`, at rest, at `t = 0`.
-    pub fn at_rest(q: JointVector<N>) -> Self {
+    pub fn at_rest(q: JointVector<N, T>) -> Self {
         Self {
             t: 0.0,
             q,
@@ -138,17 +145,17 @@ impl<const N: usize> State<N> {
 
 /// One recorded sample: the state at `t` and the torque applied from `t` on.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sample<const N: usize> {
+pub struct Sample<const N: usize, T = f64> {
     /// Time, s.
     pub t: f64,
     /// Joint positions at `t`.
-    pub q: JointVector<N>,
+    pub q: JointVector<N, T>,
     /// Joint velocities at `t`.
-    pub qd: JointVector<N>,
+    pub qd: JointVector<N, T>,
     /// Torque applied over `[t, t + dt)`, after the torque limits.
-    pub tau: JointVector<N>,
+    pub tau: JointVector<N, T>,
     /// The controller's command before the limits.
-    pub tau_command: JointVector<N>,
+    pub tau_command: JointVector<N, T>,
 }
 
 /// Which quantity went bad.
@@ -172,7 +179,8 @@ impl core::fmt::Display for Quantity {
     }
 }
 
-/// Why a simulation stopped.
+/// Why a simulation stopped. Values are widened to `f64` (exact from `f32`),
+/// so one error type serves every scalar.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum SimError {
@@ -214,20 +222,21 @@ pub enum SimError {
     },
 }
 
-/// A fixed-step simulator of `plant` with the given settings.
+/// A fixed-step simulator of `plant` with the given settings, in the
+/// plant's scalar `T` (default `f64`).
 #[derive(Debug, Clone, Copy)]
-pub struct Simulator<'p, P: ?Sized, const N: usize> {
+pub struct Simulator<'p, P: ?Sized, const N: usize, T = f64> {
     plant: &'p P,
-    config: SimConfig<N>,
+    config: SimConfig<N, T>,
 }
 
-impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
+impl<'p, P: Dynamics<N, T> + ?Sized, const N: usize, T: Real> Simulator<'p, P, N, T> {
     /// Checks `config` and builds the simulator.
     ///
     /// # Errors
     /// [`SimError::InvalidConfig`] for a non-positive or non-finite step, a
     /// negative or NaN damping or torque limit, or a non-positive speed bound.
-    pub fn new(plant: &'p P, config: SimConfig<N>) -> Result<Self, SimError> {
+    pub fn new(plant: &'p P, config: SimConfig<N, T>) -> Result<Self, SimError> {
         let bad = |name, value, reason| {
             Err(SimError::InvalidConfig {
                 name,
@@ -240,29 +249,36 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         }
         // NaN fails every comparison, so each check is written to be true
         // only for valid values.
-        let valid_speed = config.max_speed > 0.0;
+        let valid_speed = config.max_speed > T::zero();
         if !valid_speed {
-            return bad("max_speed", config.max_speed, "must be positive");
+            return bad("max_speed", config.max_speed.as_f64(), "must be positive");
         }
         if let Some(&b) = config
             .damping
             .iter()
-            .find(|b| !(b.is_finite() && **b >= 0.0))
+            .find(|b| !(b.is_finite() && **b >= T::zero()))
         {
-            return bad("damping", b, "must be finite and non-negative");
+            return bad("damping", b.as_f64(), "must be finite and non-negative");
         }
-        let bad_limit = config
-            .torque_limit
-            .as_ref()
-            .and_then(|lim| lim.iter().copied().find(|l| l.is_nan() || *l < 0.0));
+        // NaN or negative.
+        let bad_limit = config.torque_limit.as_ref().and_then(|lim| {
+            lim.iter().copied().find(|l| {
+                l.partial_cmp(&T::zero())
+                    .is_none_or(|o| o == core::cmp::Ordering::Less)
+            })
+        });
         if let Some(l) = bad_limit {
-            return bad("torque_limit", l, "must be non-negative (inf for none)");
+            return bad(
+                "torque_limit",
+                l.as_f64(),
+                "must be non-negative (inf for none)",
+            );
         }
         Ok(Self { plant, config })
     }
 
     /// The settings.
-    pub fn config(&self) -> &SimConfig<N> {
+    pub fn config(&self) -> &SimConfig<N, T> {
         &self.config
     }
 
@@ -273,7 +289,7 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
 
     /// The command after the torque limits.
     #[inline]
-    pub fn limit_torque(&self, tau: &JointVector<N>) -> JointVector<N> {
+    pub fn limit_torque(&self, tau: &JointVector<N, T>) -> JointVector<N, T> {
         match &self.config.torque_limit {
             Some(lim) => tau.zip_map(lim, |t, l| t.clamp(-l, l)),
             None => *tau,
@@ -284,10 +300,10 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
     #[inline]
     fn accel(
         &self,
-        q: &JointVector<N>,
-        qd: &JointVector<N>,
-        tau: &JointVector<N>,
-    ) -> JointVector<N> {
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+        tau: &JointVector<N, T>,
+    ) -> JointVector<N, T> {
         let tau = tau - self.config.damping.component_mul(qd);
         self.plant.forward_dynamics(q, qd, &tau)
     }
@@ -297,24 +313,29 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
     ///
     /// # Errors
     /// [`SimError::NonFinite`] or [`SimError::Diverged`] at the new time.
-    pub fn step(&self, state: &mut State<N>, tau: &JointVector<N>) -> Result<(), SimError> {
-        let dt = self.config.dt;
+    pub fn step(&self, state: &mut State<N, T>, tau: &JointVector<N, T>) -> Result<(), SimError> {
+        let dt = T::of_f64(self.config.dt);
+        // The step's fractions in `f64`, then rounded once: for `T = f64`
+        // exactly the arithmetic of an `f64`-only integrator.
+        let half = T::of_f64(0.5 * self.config.dt);
+        let sixth = T::of_f64(self.config.dt / 6.0);
+        let two = T::of_f64(2.0);
         let (q, qd) = (state.q, state.qd);
         match self.config.integrator {
             Integrator::Rk4 => {
                 let k1q = qd;
                 let k1v = self.accel(&q, &qd, tau);
-                let q2 = q + k1q * (0.5 * dt);
-                let v2 = qd + k1v * (0.5 * dt);
+                let q2 = q + k1q * half;
+                let v2 = qd + k1v * half;
                 let k2v = self.accel(&q2, &v2, tau);
-                let q3 = q + v2 * (0.5 * dt);
-                let v3 = qd + k2v * (0.5 * dt);
+                let q3 = q + v2 * half;
+                let v3 = qd + k2v * half;
                 let k3v = self.accel(&q3, &v3, tau);
                 let q4 = q + v3 * dt;
                 let v4 = qd + k3v * dt;
                 let k4v = self.accel(&q4, &v4, tau);
-                state.q = q + (k1q + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0);
-                state.qd = qd + (k1v + k2v * 2.0 + k3v * 2.0 + k4v) * (dt / 6.0);
+                state.q = q + (k1q + v2 * two + v3 * two + v4) * sixth;
+                state.qd = qd + (k1v + k2v * two + k3v * two + k4v) * sixth;
             }
             Integrator::SemiImplicitEuler => {
                 let a = self.accel(&q, &qd, tau);
@@ -324,18 +345,18 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
         }
         // `run` then resets the time to t0 + k·dt, so its sample times do not
         // accumulate rounding.
-        state.t += dt;
+        state.t += self.config.dt;
         self.check(state)
     }
 
-    fn check(&self, s: &State<N>) -> Result<(), SimError> {
+    fn check(&self, s: &State<N, T>) -> Result<(), SimError> {
         for j in 0..N {
             if !s.q[j].is_finite() {
                 return Err(SimError::NonFinite {
                     t: s.t,
                     joint: j,
                     quantity: Quantity::Position,
-                    value: s.q[j],
+                    value: s.q[j].as_f64(),
                 });
             }
             if !s.qd[j].is_finite() {
@@ -343,15 +364,15 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
                     t: s.t,
                     joint: j,
                     quantity: Quantity::Velocity,
-                    value: s.qd[j],
+                    value: s.qd[j].as_f64(),
                 });
             }
             if s.qd[j].abs() > self.config.max_speed {
                 return Err(SimError::Diverged {
                     t: s.t,
                     joint: j,
-                    speed: s.qd[j],
-                    bound: self.config.max_speed,
+                    speed: s.qd[j].as_f64(),
+                    bound: self.config.max_speed.as_f64(),
                 });
             }
         }
@@ -377,14 +398,14 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
     /// samples before it have been observed.
     pub fn run<C, O>(
         &self,
-        initial: State<N>,
+        initial: State<N, T>,
         duration: f64,
         controller: &mut C,
         mut observer: O,
-    ) -> Result<State<N>, SimError>
+    ) -> Result<State<N, T>, SimError>
     where
-        C: Controller<N> + ?Sized,
-        O: FnMut(&Sample<N>),
+        C: Controller<N, T> + ?Sized,
+        O: FnMut(&Sample<N, T>),
     {
         // NaN or infinity would run forever (`steps` saturates).
         if !(duration.is_finite() && duration >= 0.0) {
@@ -406,7 +427,7 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
                     t: state.t,
                     joint: j,
                     quantity: Quantity::Torque,
-                    value: command[j],
+                    value: command[j].as_f64(),
                 });
             }
             let tau = self.limit_torque(&command);
@@ -432,12 +453,12 @@ impl<'p, P: Dynamics<N> + ?Sized, const N: usize> Simulator<'p, P, N> {
     #[cfg(feature = "alloc")]
     pub fn record<C>(
         &self,
-        initial: State<N>,
+        initial: State<N, T>,
         duration: f64,
         controller: &mut C,
-    ) -> Result<Vec<Sample<N>>, SimError>
+    ) -> Result<Vec<Sample<N, T>>, SimError>
     where
-        C: Controller<N> + ?Sized,
+        C: Controller<N, T> + ?Sized,
     {
         let mut out = Vec::new();
         // Not `with_capacity`: a duration whose samples memory cannot hold

@@ -9,6 +9,10 @@
 //!   the current, i.e. moving, axes), as in the lecture.
 //!
 //! All functions work on stack-allocated nalgebra types and never allocate.
+//! [`hat`], [`vee`], [`log`], [`orthonormality_error`] and [`orthonormalize`]
+//! (what one IK step needs) have versions generic over the scalar in
+//! [`generic`] ([`Real`]: `f64` or `f32`); the functions here are their
+//! `f64` forms (so `log(&Matrix3::identity())` needs no annotation).
 //!
 //! ```
 //! use nalgebra::Vector3;
@@ -37,7 +41,7 @@ pub const ZYZ_GIMBAL_EPS: f64 = 1e-12;
 /// assert_eq!(hat(&a) * b, a.cross(&b));
 /// ```
 pub fn hat(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+    generic::hat(v)
 }
 
 /// The vector of the skew-symmetric part of `m`: `vee(m) = ½ (m − mᵀ)∨`, so
@@ -50,11 +54,7 @@ pub fn hat(v: &Vector3<f64>) -> Matrix3<f64> {
 /// assert_eq!(vee(&hat(&v)), v);
 /// ```
 pub fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
-    Vector3::new(
-        0.5 * (m[(2, 1)] - m[(1, 2)]),
-        0.5 * (m[(0, 2)] - m[(2, 0)]),
-        0.5 * (m[(1, 0)] - m[(0, 1)]),
-    )
+    generic::vee(m)
 }
 
 /// The matrix exponential of `[ω]×` (Rodrigues' formula):
@@ -120,47 +120,7 @@ pub fn exp(omega: &Vector3<f64>) -> Matrix3<f64> {
 /// assert!((w - Vector3::new(std::f64::consts::PI, 0.0, 0.0)).norm() < 1e-15);
 /// ```
 pub fn log(r: &Matrix3<f64>) -> Vector3<f64> {
-    let skew = vee(r); // sin θ · k
-    let cos_t = (0.5 * (r.trace() - 1.0)).clamp(-1.0, 1.0);
-    if cos_t >= 0.0 {
-        let sin_t = skew.norm();
-        let theta = sin_t.atan2(cos_t);
-        // θ / sin θ, Taylor below θ = 1e-4 (error < θ⁴·7/360 < 2e-18).
-        let f = if theta < 1e-4 {
-            1.0 + theta * theta / 6.0
-        } else {
-            theta / sin_t
-        };
-        return skew * f;
-    }
-    // θ ∈ (π/2, π]: axis from the symmetric part.
-    let mut b = (r + r.transpose()) * 0.5;
-    b[(0, 0)] -= cos_t;
-    b[(1, 1)] -= cos_t;
-    b[(2, 2)] -= cos_t;
-    let i = if b[(0, 0)] >= b[(1, 1)] && b[(0, 0)] >= b[(2, 2)] {
-        0
-    } else if b[(1, 1)] >= b[(2, 2)] {
-        1
-    } else {
-        2
-    };
-    // Column i is (1 − cos θ) k_i k; k_i² = b_ii / (1 − cos θ) ≥ 1/3.
-    let mut k = b.column(i).into_owned();
-    let n = k.norm();
-    k /= n;
-    let mut s = k.dot(&skew); // sin θ, up to sign
-    if s < 0.0 {
-        k = -k;
-        s = -s;
-    } else if s == 0.0 {
-        // Exactly π: choose the sign with the largest component positive.
-        let imax = k.iamax();
-        if k[imax] < 0.0 {
-            k = -k;
-        }
-    }
-    k * s.atan2(cos_t)
+    generic::log(r)
 }
 
 /// The rotation angle of `R`, `θ = ‖log(R)‖ ∈ [0, π]`, accurate near 0 and π.
@@ -330,13 +290,13 @@ pub fn wrap_angle(x: f64) -> f64 {
 /// assert_eq!((dev, det), (0.0, 1.0));
 /// ```
 pub fn orthonormality_error(m: &Matrix3<f64>) -> (f64, f64) {
-    let d = m.transpose() * m - Matrix3::identity();
-    (d.amax(), m.determinant())
+    generic::orthonormality_error(m)
 }
 
 /// The rotation nearest to a nearly orthonormal `m` (polar factor), by the
 /// Newton iteration `X ← ½ (X + X⁻ᵀ)`; returns `m` unchanged when it is
-/// already orthonormal to rounding, and `None` when `m` is singular.
+/// already orthonormal to rounding (4 ulps of `T`), and `None` when `m` is
+/// singular.
 ///
 /// ```
 /// use nalgebra::Matrix3;
@@ -346,13 +306,95 @@ pub fn orthonormality_error(m: &Matrix3<f64>) -> (f64, f64) {
 /// assert!(orthonormality_error(&r).0 < 1e-15);
 /// ```
 pub fn orthonormalize(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
-    let mut x = *m;
-    for _ in 0..32 {
-        if orthonormality_error(&x).0 <= 4.0 * f64::EPSILON {
-            return Some(x);
-        }
-        let inv_t = x.try_inverse()?.transpose();
-        x = (x + inv_t) * 0.5;
+    generic::orthonormalize(m)
+}
+
+/// The functions one IK step needs, generic over the scalar ([`Real`]):
+/// the code of their `f64` forms in the parent module, for `f32` too.
+pub mod generic {
+    use nalgebra::{Matrix3, Vector3};
+
+    use crate::robot::Real;
+
+    /// [`hat`](super::hat) for any scalar.
+    pub fn hat<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
+        let o = T::zero();
+        Matrix3::new(o, -v.z, v.y, v.z, o, -v.x, -v.y, v.x, o)
     }
-    Some(x)
+
+    /// [`vee`](super::vee) for any scalar.
+    pub fn vee<T: Real>(m: &Matrix3<T>) -> Vector3<T> {
+        let half = T::of_f64(0.5);
+        Vector3::new(
+            half * (m[(2, 1)] - m[(1, 2)]),
+            half * (m[(0, 2)] - m[(2, 0)]),
+            half * (m[(1, 0)] - m[(0, 1)]),
+        )
+    }
+
+    /// [`log`](super::log) for any scalar.
+    pub fn log<T: Real>(r: &Matrix3<T>) -> Vector3<T> {
+        let (zero, one) = (T::zero(), T::one());
+        let skew = vee(r); // sin θ · k
+        let cos_t = (T::of_f64(0.5) * (r.trace() - one)).clamp(-one, one);
+        if cos_t >= zero {
+            let sin_t = skew.norm();
+            let theta = sin_t.atan2(cos_t);
+            // θ / sin θ, Taylor below θ = 1e-4 (error < θ⁴·7/360 < 2e-18).
+            let f = if theta < T::of_f64(1e-4) {
+                one + theta * theta / T::of_f64(6.0)
+            } else {
+                theta / sin_t
+            };
+            return skew * f;
+        }
+        // θ ∈ (π/2, π]: axis from the symmetric part.
+        let mut b = (r + r.transpose()) * T::of_f64(0.5);
+        b[(0, 0)] -= cos_t;
+        b[(1, 1)] -= cos_t;
+        b[(2, 2)] -= cos_t;
+        let i = if b[(0, 0)] >= b[(1, 1)] && b[(0, 0)] >= b[(2, 2)] {
+            0
+        } else if b[(1, 1)] >= b[(2, 2)] {
+            1
+        } else {
+            2
+        };
+        // Column i is (1 − cos θ) k_i k; k_i² = b_ii / (1 − cos θ) ≥ 1/3.
+        let mut k = b.column(i).into_owned();
+        let n = k.norm();
+        k /= n;
+        let mut s = k.dot(&skew); // sin θ, up to sign
+        if s < zero {
+            k = -k;
+            s = -s;
+        } else if s == zero {
+            // Exactly π: choose the sign with the largest component positive.
+            let imax = k.iamax();
+            if k[imax] < zero {
+                k = -k;
+            }
+        }
+        k * s.atan2(cos_t)
+    }
+
+    /// [`orthonormality_error`](super::orthonormality_error) for any scalar.
+    pub fn orthonormality_error<T: Real>(m: &Matrix3<T>) -> (T, T) {
+        let d = m.transpose() * m - Matrix3::identity();
+        (d.amax(), m.determinant())
+    }
+
+    /// [`orthonormalize`](super::orthonormalize) for any scalar.
+    pub fn orthonormalize<T: Real>(m: &Matrix3<T>) -> Option<Matrix3<T>> {
+        let mut x = *m;
+        let tol = T::of_f64(4.0) * T::default_epsilon();
+        for _ in 0..32 {
+            if orthonormality_error(&x).0 <= tol {
+                return Some(x);
+            }
+            let inv_t = x.try_inverse()?.transpose();
+            x = (x + inv_t) * T::of_f64(0.5);
+        }
+        Some(x)
+    }
 }

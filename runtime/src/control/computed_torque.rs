@@ -1,7 +1,7 @@
 //! Computed-torque (inverse-dynamics) control.
 
 use super::{Controller, Gains, Reference};
-use crate::robot::{Dynamics, JointVector};
+use crate::robot::{Dynamics, JointVector, Real};
 
 /// Computed-torque control:
 /// `τ = M(q)(q̈_d + Kp e + Kd ė) + C(q, q̇) q̇ + g(q)`.
@@ -12,19 +12,22 @@ use crate::robot::{Dynamics, JointVector};
 /// `ID(q, q̇, v)` with `v = q̈_d + Kp e + Kd ė`, which equals the formula above
 /// because `ID(q, q̇, v) = M v + C q̇ + g` by definition.
 #[derive(Debug, Clone)]
-pub struct ComputedTorque<'m, M: ?Sized, T, const N: usize> {
+///
+/// The scalar `T` (default `f64`) is the model's: on a `Dynamics<N, f32>`
+/// model with `f32` gains and reference the controller runs in `f32`.
+pub struct ComputedTorque<'m, M: ?Sized, R, const N: usize, T = f64> {
     model: &'m M,
-    reference: T,
-    gains: Gains<N>,
+    reference: R,
+    gains: Gains<N, T>,
 }
 
-impl<'m, M, T, const N: usize> ComputedTorque<'m, M, T, N>
+impl<'m, M, R, const N: usize, T: Real> ComputedTorque<'m, M, R, N, T>
 where
-    M: Dynamics<N> + ?Sized,
-    T: Reference<N>,
+    M: Dynamics<N, T> + ?Sized,
+    R: Reference<N, T>,
 {
     /// A computed-torque controller using `model`, tracking `reference`.
-    pub fn new(model: &'m M, reference: T, gains: Gains<N>) -> Self {
+    pub fn new(model: &'m M, reference: R, gains: Gains<N, T>) -> Self {
         Self {
             model,
             reference,
@@ -33,18 +36,23 @@ where
     }
 
     /// The gains.
-    pub fn gains(&self) -> &Gains<N> {
+    pub fn gains(&self) -> &Gains<N, T> {
         &self.gains
     }
 }
 
-impl<M, T, const N: usize> Controller<N> for ComputedTorque<'_, M, T, N>
+impl<M, R, const N: usize, T: Real> Controller<N, T> for ComputedTorque<'_, M, R, N, T>
 where
-    M: Dynamics<N> + ?Sized,
-    T: Reference<N>,
+    M: Dynamics<N, T> + ?Sized,
+    R: Reference<N, T>,
 {
     #[inline]
-    fn torque(&mut self, t: f64, q: &JointVector<N>, qd: &JointVector<N>) -> JointVector<N> {
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+    ) -> JointVector<N, T> {
         let r = self.reference.at(t);
         let v = r.qdd
             + self.gains.kp.component_mul(&(r.q - q))

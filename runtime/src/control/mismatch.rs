@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, Vector3};
 
-use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics};
+use crate::robot::{Dynamics, Jacobian, JointMatrix, JointVector, Kinematics, Real};
 use crate::trajectory::jacobian_dot;
 use symdyn_model::RigidTransform;
 
@@ -36,23 +36,23 @@ impl<R> ScaledGravity<R> {
 /// The wrappers change dynamics only: kinematics are the wrapped robot's.
 macro_rules! delegate_kinematics {
     ($wrapper:ident) => {
-        impl<R: Kinematics<N>, const N: usize> Kinematics<N> for $wrapper<R> {
+        impl<R: Kinematics<N, T>, const N: usize, T: Real> Kinematics<N, T> for $wrapper<R> {
             fn joint_names(&self) -> [&str; N] {
                 self.robot.joint_names()
             }
-            fn q_min(&self) -> JointVector<N> {
+            fn q_min(&self) -> JointVector<N, T> {
                 self.robot.q_min()
             }
-            fn q_max(&self) -> JointVector<N> {
+            fn q_max(&self) -> JointVector<N, T> {
                 self.robot.q_max()
             }
-            fn fk(&self, q: &JointVector<N>) -> RigidTransform {
+            fn fk(&self, q: &JointVector<N, T>) -> RigidTransform<T> {
                 self.robot.fk(q)
             }
-            fn jacobian(&self, q: &JointVector<N>) -> Jacobian<N> {
+            fn jacobian(&self, q: &JointVector<N, T>) -> Jacobian<N, T> {
                 self.robot.jacobian(q)
             }
-            fn fk_jacobian(&self, q: &JointVector<N>) -> (RigidTransform, Jacobian<N>) {
+            fn fk_jacobian(&self, q: &JointVector<N, T>) -> (RigidTransform<T>, Jacobian<N, T>) {
                 self.robot.fk_jacobian(q)
             }
         }
@@ -61,40 +61,42 @@ macro_rules! delegate_kinematics {
 
 delegate_kinematics!(ScaledGravity);
 
-impl<R: Dynamics<N>, const N: usize> Dynamics<N> for ScaledGravity<R> {
-    fn mass_matrix(&self, q: &JointVector<N>) -> JointMatrix<N> {
+/// In the wrapped robot's scalar `T`; `scale` is rounded to it.
+impl<R: Dynamics<N, T>, const N: usize, T: Real> Dynamics<N, T> for ScaledGravity<R> {
+    fn mass_matrix(&self, q: &JointVector<N, T>) -> JointMatrix<N, T> {
         self.robot.mass_matrix(q)
     }
-    fn gravity(&self, q: &JointVector<N>) -> JointVector<N> {
-        self.robot.gravity(q) * self.scale
+    fn gravity(&self, q: &JointVector<N, T>) -> JointVector<N, T> {
+        self.robot.gravity(q) * T::of_f64(self.scale)
     }
-    fn coriolis_matrix(&self, q: &JointVector<N>, qd: &JointVector<N>) -> JointMatrix<N> {
+    fn coriolis_matrix(&self, q: &JointVector<N, T>, qd: &JointVector<N, T>) -> JointMatrix<N, T> {
         self.robot.coriolis_matrix(q, qd)
     }
     fn inverse_dynamics(
         &self,
-        q: &JointVector<N>,
-        qd: &JointVector<N>,
-        qdd: &JointVector<N>,
-    ) -> JointVector<N> {
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+        qdd: &JointVector<N, T>,
+    ) -> JointVector<N, T> {
         // M q̈ + C q̇ + α g = ID(q, q̇, q̈) − (1 − α) g.
-        self.robot.inverse_dynamics(q, qd, qdd) - self.robot.gravity(q) * (1.0 - self.scale)
+        self.robot.inverse_dynamics(q, qd, qdd)
+            - self.robot.gravity(q) * T::of_f64(1.0 - self.scale)
     }
     fn forward_dynamics(
         &self,
-        q: &JointVector<N>,
-        qd: &JointVector<N>,
-        tau: &JointVector<N>,
-    ) -> JointVector<N> {
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+        tau: &JointVector<N, T>,
+    ) -> JointVector<N, T> {
         // M⁻¹(τ − C q̇ − α g) = FD(q, q̇, τ + (1 − α) g).
-        let tau = tau + self.robot.gravity(q) * (1.0 - self.scale);
+        let tau = tau + self.robot.gravity(q) * T::of_f64(1.0 - self.scale);
         self.robot.forward_dynamics(q, qd, &tau)
     }
-    fn kinetic_energy(&self, q: &JointVector<N>, qd: &JointVector<N>) -> f64 {
+    fn kinetic_energy(&self, q: &JointVector<N, T>, qd: &JointVector<N, T>) -> T {
         self.robot.kinetic_energy(q, qd)
     }
-    fn potential_energy(&self, q: &JointVector<N>) -> f64 {
-        self.robot.potential_energy(q) * self.scale
+    fn potential_energy(&self, q: &JointVector<N, T>) -> T {
+        self.robot.potential_energy(q) * T::of_f64(self.scale)
     }
 }
 

@@ -57,68 +57,110 @@ pub use mismatch::{ScaledGravity, WithPayload};
 pub use pd::PdGravity;
 pub use pid::{Pid, PidGains};
 
-use crate::robot::{Dynamics, JointMatrix, JointVector};
+use crate::robot::{Dynamics, JointMatrix, JointVector, Real};
 
 /// Produces the joint torque command from the measured state, once per
 /// control period. Called by [`Simulator::run`](crate::simulate::Simulator::run).
 ///
-/// Any `FnMut(f64, &JointVector<N>, &JointVector<N>) -> JointVector<N>`
+/// Any `FnMut(f64, &JointVector<N, T>, &JointVector<N, T>) -> JointVector<N, T>`
 /// closure is a controller too.
-pub trait Controller<const N: usize> {
+///
+/// The scalar `T` of the state and the torque is `f64` unless named; every
+/// controller here runs in `f32` as well, on a model implementing
+/// `Dynamics<N, f32>`. Time stays `f64` whatever `T` is: it grows without
+/// bound, and in `f32` a 1 ms step would lose 6 % of itself to rounding
+/// after 1000 s (the spacing of `f32` there is 61 µs), which the integral of
+/// [`Pid`] would feel.
+pub trait Controller<const N: usize, T: Real = f64> {
     /// The torque command at time `t` (s) for the measured `q`, `q̇`.
-    fn torque(&mut self, t: f64, q: &JointVector<N>, qd: &JointVector<N>) -> JointVector<N>;
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+    ) -> JointVector<N, T>;
 
     /// Clears internal state (integrators, last sample time). No-op by default.
     fn reset(&mut self) {}
 }
 
-impl<const N: usize, F> Controller<N> for F
+impl<const N: usize, T: Real, F> Controller<N, T> for F
 where
-    F: FnMut(f64, &JointVector<N>, &JointVector<N>) -> JointVector<N>,
+    F: FnMut(f64, &JointVector<N, T>, &JointVector<N, T>) -> JointVector<N, T>,
 {
-    fn torque(&mut self, t: f64, q: &JointVector<N>, qd: &JointVector<N>) -> JointVector<N> {
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+    ) -> JointVector<N, T> {
         self(t, q, qd)
     }
 }
 
 /// A desired joint state `(q_d, q̇_d, q̈_d)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointTarget<const N: usize> {
+pub struct JointTarget<const N: usize, T = f64> {
     /// Desired position, rad (m for prismatic joints).
-    pub q: JointVector<N>,
+    pub q: JointVector<N, T>,
     /// Desired velocity.
-    pub qd: JointVector<N>,
+    pub qd: JointVector<N, T>,
     /// Desired acceleration (feed-forward for [`ComputedTorque`]).
-    pub qdd: JointVector<N>,
+    pub qdd: JointVector<N, T>,
 }
 
-impl<const N: usize> JointTarget<N> {
+impl<const N: usize, T: Real> JointTarget<N, T> {
     /// Hold `q` at rest (zero desired velocity and acceleration).
-    pub fn hold(q: JointVector<N>) -> Self {
+    pub fn hold(q: JointVector<N, T>) -> Self {
         Self {
             q,
             qd: JointVector::zeros(),
             qdd: JointVector::zeros(),
         }
     }
+
+    /// The same target in another scalar, each entry converted (rounded to
+    /// nearest from `f64` to `f32`): how an `f64` plan feeds an `f32`
+    /// controller.
+    pub fn cast<U: Real>(&self) -> JointTarget<N, U> {
+        let c = |v: &JointVector<N, T>| v.map(|x| U::of_f64(x.as_f64()));
+        JointTarget {
+            q: c(&self.q),
+            qd: c(&self.qd),
+            qdd: c(&self.qdd),
+        }
+    }
 }
 
-/// A desired joint motion: `(q_d, q̇_d, q̈_d)` as a function of time.
-pub trait Reference<const N: usize> {
+/// A desired joint motion: `(q_d, q̇_d, q̈_d)` as a function of time (`f64`
+/// seconds, see [`Controller`]).
+pub trait Reference<const N: usize, T: Real = f64> {
     /// The desired state at time `t` (s).
-    fn at(&self, t: f64) -> JointTarget<N>;
+    fn at(&self, t: f64) -> JointTarget<N, T>;
 }
 
 /// A constant set-point.
-impl<const N: usize> Reference<N> for JointTarget<N> {
-    fn at(&self, _t: f64) -> JointTarget<N> {
+impl<const N: usize, T: Real> Reference<N, T> for JointTarget<N, T> {
+    fn at(&self, _t: f64) -> JointTarget<N, T> {
         *self
     }
 }
 
-impl<const N: usize, T: Reference<N> + ?Sized> Reference<N> for &T {
-    fn at(&self, t: f64) -> JointTarget<N> {
+impl<const N: usize, T: Real, R: Reference<N, T> + ?Sized> Reference<N, T> for &R {
+    fn at(&self, t: f64) -> JointTarget<N, T> {
         (**self).at(t)
+    }
+}
+
+/// An `f64` [`Reference`] seen in another scalar: each target is rounded
+/// (to `f32`, say) as it is read, so a plan made in `f64` drives an `f32`
+/// controller.
+#[derive(Debug, Clone, Copy)]
+pub struct CastReference<R>(pub R);
+
+impl<const N: usize, U: Real, R: Reference<N>> Reference<N, U> for CastReference<R> {
+    fn at(&self, t: f64) -> JointTarget<N, U> {
+        self.0.at(t).cast()
     }
 }
 
@@ -128,16 +170,16 @@ impl<const N: usize, T: Reference<N> + ?Sized> Reference<N> for &T {
 /// N·m·s/rad); for [`ComputedTorque`] they are accelerations per error
 /// (1/s², 1/s), because its feedback is multiplied by `M(q)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Gains<const N: usize> {
+pub struct Gains<const N: usize, T = f64> {
     /// Proportional gain per joint.
-    pub kp: JointVector<N>,
+    pub kp: JointVector<N, T>,
     /// Derivative gain per joint.
-    pub kd: JointVector<N>,
+    pub kd: JointVector<N, T>,
 }
 
-impl<const N: usize> Gains<N> {
+impl<const N: usize, T: Real> Gains<N, T> {
     /// The same `kp`, `kd` on every joint.
-    pub fn uniform(kp: f64, kd: f64) -> Self {
+    pub fn uniform(kp: T, kd: T) -> Self {
         Self {
             kp: JointVector::repeat(kp),
             kd: JointVector::repeat(kd),
@@ -146,8 +188,8 @@ impl<const N: usize> Gains<N> {
 
     /// Acceleration-level gains for [`ComputedTorque`]: each joint's error
     /// obeys `ë + 2ζω ė + ω² e = 0`.
-    pub fn from_natural_frequency(omega: f64, zeta: f64) -> Self {
-        Self::uniform(omega * omega, 2.0 * zeta * omega)
+    pub fn from_natural_frequency(omega: T, zeta: T) -> Self {
+        Self::uniform(omega * omega, T::of_f64(2.0) * zeta * omega)
     }
 
     /// Torque-level gains for [`PdGravity`] / [`Pid`] that give joint `i`
@@ -158,33 +200,41 @@ impl<const N: usize> Gains<N> {
     /// keeps the wrist joints, whose inertia is 10² to 10⁴ times smaller than
     /// the shoulder's (UR5e), from being overdamped or, at a fixed control
     /// rate, unstable.
-    pub fn from_mass_matrix(m: &JointMatrix<N>, omega: f64, zeta: f64) -> Self {
+    pub fn from_mass_matrix(m: &JointMatrix<N, T>, omega: T, zeta: T) -> Self {
         let d = m.diagonal();
         Self {
             kp: d * (omega * omega),
-            kd: d * (2.0 * zeta * omega),
+            kd: d * (T::of_f64(2.0) * zeta * omega),
         }
     }
 
     /// [`from_mass_matrix`](Self::from_mass_matrix) at `q` for `model`.
-    pub fn for_pose<M: Dynamics<N> + ?Sized>(
+    pub fn for_pose<M: Dynamics<N, T> + ?Sized>(
         model: &M,
-        q: &JointVector<N>,
-        omega: f64,
-        zeta: f64,
+        q: &JointVector<N, T>,
+        omega: T,
+        zeta: T,
     ) -> Self {
         Self::from_mass_matrix(&model.mass_matrix(q), omega, zeta)
+    }
+
+    /// The same gains in another scalar, each entry converted.
+    pub fn cast<U: Real>(&self) -> Gains<N, U> {
+        Gains {
+            kp: self.kp.map(|x| U::of_f64(x.as_f64())),
+            kd: self.kd.map(|x| U::of_f64(x.as_f64())),
+        }
     }
 }
 
 /// The steady-state error that PD with imperfect gravity compensation settles
 /// at, to first order: `e_ss ≈ K⁻¹ (g(q_d) − ĝ(q_d))` (element-wise for a
 /// diagonal `K`). At equilibrium `q̇ = 0` and `ĝ(q) + K e = g(q)`.
-pub fn predicted_steady_state_error<const N: usize>(
-    kp: &JointVector<N>,
-    g_true: &JointVector<N>,
-    g_model: &JointVector<N>,
-) -> JointVector<N> {
+pub fn predicted_steady_state_error<const N: usize, T: Real>(
+    kp: &JointVector<N, T>,
+    g_true: &JointVector<N, T>,
+    g_model: &JointVector<N, T>,
+) -> JointVector<N, T> {
     (g_true - g_model).component_div(kp)
 }
 
@@ -192,12 +242,12 @@ pub fn predicted_steady_state_error<const N: usize>(
 /// settles at, to first order: at rest `M̂ Kp e + ĝ = g`, so
 /// `e = Kp⁻¹ M̂⁻¹ (g − ĝ)` (element-wise `Kp`, `M̂` the model's mass matrix
 /// at the target). `None` when `M̂` is not positive definite.
-pub fn computed_torque_steady_state_error<const N: usize>(
-    m_model: &JointMatrix<N>,
-    kp: &JointVector<N>,
-    g_true: &JointVector<N>,
-    g_model: &JointVector<N>,
-) -> Option<JointVector<N>> {
+pub fn computed_torque_steady_state_error<const N: usize, T: Real>(
+    m_model: &JointMatrix<N, T>,
+    kp: &JointVector<N, T>,
+    g_true: &JointVector<N, T>,
+    g_model: &JointVector<N, T>,
+) -> Option<JointVector<N, T>> {
     m_model
         .cholesky()
         .map(|c| c.solve(&(g_true - g_model)).component_div(kp))

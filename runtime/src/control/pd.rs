@@ -1,7 +1,7 @@
 //! Gravity-compensated PD control.
 
 use super::{Controller, Gains, Reference};
-use crate::robot::{Dynamics, JointVector};
+use crate::robot::{Dynamics, JointVector, Real};
 
 /// Gravity-compensated PD (the lecture's joint compliance control):
 /// `τ = ĝ(q) + K e + D ė` with `e = q_d − q`, `ė = q̇_d − q̇`.
@@ -11,19 +11,22 @@ use crate::robot::{Dynamics, JointVector};
 /// set-point is exponentially stable; with `ĝ ≠ g` the arm settles where
 /// `K e = g(q) − ĝ(q)` ([`predicted_steady_state_error`](super::predicted_steady_state_error)).
 #[derive(Debug, Clone)]
-pub struct PdGravity<'m, M: ?Sized, T, const N: usize> {
+///
+/// The scalar `T` (default `f64`) is the model's: on a `Dynamics<N, f32>`
+/// model with `f32` gains and reference the controller runs in `f32`.
+pub struct PdGravity<'m, M: ?Sized, R, const N: usize, T = f64> {
     model: &'m M,
-    reference: T,
-    gains: Gains<N>,
+    reference: R,
+    gains: Gains<N, T>,
 }
 
-impl<'m, M, T, const N: usize> PdGravity<'m, M, T, N>
+impl<'m, M, R, const N: usize, T: Real> PdGravity<'m, M, R, N, T>
 where
-    M: Dynamics<N> + ?Sized,
-    T: Reference<N>,
+    M: Dynamics<N, T> + ?Sized,
+    R: Reference<N, T>,
 {
     /// A PD controller with gravity compensation from `model`, tracking `reference`.
-    pub fn new(model: &'m M, reference: T, gains: Gains<N>) -> Self {
+    pub fn new(model: &'m M, reference: R, gains: Gains<N, T>) -> Self {
         Self {
             model,
             reference,
@@ -32,23 +35,28 @@ where
     }
 
     /// The gains.
-    pub fn gains(&self) -> &Gains<N> {
+    pub fn gains(&self) -> &Gains<N, T> {
         &self.gains
     }
 
     /// The reference being tracked.
-    pub fn reference(&self) -> &T {
+    pub fn reference(&self) -> &R {
         &self.reference
     }
 }
 
-impl<M, T, const N: usize> Controller<N> for PdGravity<'_, M, T, N>
+impl<M, R, const N: usize, T: Real> Controller<N, T> for PdGravity<'_, M, R, N, T>
 where
-    M: Dynamics<N> + ?Sized,
-    T: Reference<N>,
+    M: Dynamics<N, T> + ?Sized,
+    R: Reference<N, T>,
 {
     #[inline]
-    fn torque(&mut self, t: f64, q: &JointVector<N>, qd: &JointVector<N>) -> JointVector<N> {
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &JointVector<N, T>,
+        qd: &JointVector<N, T>,
+    ) -> JointVector<N, T> {
         let r = self.reference.at(t);
         let e = r.q - q;
         let ed = r.qd - qd;

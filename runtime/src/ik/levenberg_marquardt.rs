@@ -9,7 +9,7 @@ use super::{
     IkError, IkSolution, IkSolver, JointLimits, Task, Tolerances, check_tolerances, limited_step,
     path_joints, prepare, rotational_joints,
 };
-use crate::robot::{Jacobian, JointVector, Kinematics};
+use crate::robot::{Jacobian, JointVector, Kinematics, Real};
 use symdyn_model::RigidTransform;
 
 /// Levenberg-Marquardt IK (Sugihara 2011, "Solvability-unconcerned inverse
@@ -157,14 +157,285 @@ impl LevenbergMarquardt {
 const STALL_STEPS: usize = 3;
 const STALL_DECREASE: f64 = 0.99;
 
-/// Task Jacobian and error at one configuration.
-struct Eval<const N: usize> {
-    q: JointVector<N>,
-    j: Jacobian<N>,
-    e: Vector6<f64>,
-    cost: f64,
+/// The fixed data of one solve, for [`LevenbergMarquardt::step`]: the
+/// validated target (its rotation projected onto the nearest rotation), the
+/// joint limits, and the structure read off the Jacobian at the seed (which
+/// joints are rotational, which are on the tip path, whether the tip path is
+/// redundant for the task). Built by [`LevenbergMarquardt::problem`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LmProblem<const N: usize, T = f64> {
+    target: RigidTransform<T>,
+    seed: JointVector<N, T>,
+    seed_clamped: bool,
+    lower: JointVector<N, T>,
+    upper: JointVector<N, T>,
+    /// Mid-range of the joints the null-space term pulls (bounded, on the
+    /// tip path); zero for the others.
+    mid: JointVector<N, T>,
+    pulled: [bool; N],
+    rotational: [bool; N],
+    on_path: [bool; N],
+    redundant: bool,
+}
+
+impl<const N: usize, T: Real> LmProblem<N, T> {
+    /// The seed moved into the joint limits (see the [module docs](super)).
+    pub fn seed(&self) -> &JointVector<N, T> {
+        &self.seed
+    }
+
+    /// Whether the seed lay outside the limits and was moved.
+    pub fn seed_clamped(&self) -> bool {
+        self.seed_clamped
+    }
+
+    /// The target the steps aim at (the given one, its rotation orthonormalised).
+    pub fn target(&self) -> &RigidTransform<T> {
+        &self.target
+    }
+
+    /// Joints on the base → tip path.
+    pub fn path_joints(&self) -> usize {
+        self.on_path.iter().filter(|&&p| p).count()
+    }
+}
+
+/// A Levenberg-Marquardt iterate: the configuration with its task error and
+/// Jacobian, and the trust factor `μ` the next step starts from.
+/// [`LevenbergMarquardt::step`] advances it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LmIterate<const N: usize, T = f64> {
+    q: JointVector<N, T>,
+    /// The task Jacobian at `q`.
+    j: Jacobian<N, T>,
+    /// The task error at `q`.
+    e: Vector6<T>,
+    /// `E = ½ ‖e‖²`.
+    cost: T,
     /// The constrained position and orientation errors (m, rad).
-    errors: (f64, f64),
+    errors: (T, T),
+    mu: T,
+}
+
+impl<const N: usize, T: Real> LmIterate<N, T> {
+    /// The configuration.
+    pub fn q(&self) -> &JointVector<N, T> {
+        &self.q
+    }
+
+    /// The cost `E = ½ ‖e‖²` at [`q`](Self::q).
+    pub fn cost(&self) -> T {
+        self.cost
+    }
+
+    /// The constrained position error at [`q`](Self::q), m.
+    pub fn position_error(&self) -> T {
+        self.errors.0
+    }
+
+    /// The constrained orientation error at [`q`](Self::q), rad.
+    pub fn orientation_error(&self) -> T {
+        self.errors.1
+    }
+
+    /// The trust factor `μ ≥ 1` of `λ = μ (w E + λ̄)`.
+    pub fn mu(&self) -> T {
+        self.mu
+    }
+}
+
+/// What one [`LevenbergMarquardt::step`] did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum LmStep {
+    /// The trial point lowered `E` and is the new iterate; `μ` shrank.
+    Accepted,
+    /// The trial point did not lower `E`; the iterate stays, `μ` grew.
+    Rejected,
+    /// The damped system was not positive definite: no trial point was
+    /// evaluated, `μ` grew.
+    Singular,
+    /// Both tolerances were already met: nothing was done.
+    Converged,
+}
+
+impl LevenbergMarquardt {
+    /// Validates the input and evaluates the seed: the problem and its
+    /// first iterate, for [`step`](Self::step). In the robot's scalar `T`
+    /// (`f64`, or `f32` on a robot implementing `Kinematics<N, f32>`); the
+    /// solver's `f64` parameters are rounded to `T` where used.
+    ///
+    /// # Errors
+    /// As [`IkSolver::solve`].
+    pub fn problem<const N: usize, T: Real, R: Kinematics<N, T> + ?Sized>(
+        &self,
+        robot: &R,
+        target: &RigidTransform<T>,
+        seed: &JointVector<N, T>,
+    ) -> Result<(LmProblem<N, T>, LmIterate<N, T>), IkError> {
+        self.validate()?;
+        let input = prepare(robot, target, seed)?;
+        let (pose, j0) = robot.fk_jacobian(&input.seed);
+        let (rotational, on_path) = (rotational_joints(&j0), path_joints(&j0));
+        let (lower, upper) = (input.lower, input.upper);
+        let pulled: [bool; N] =
+            core::array::from_fn(|i| on_path[i] && lower[i].is_finite() && upper[i].is_finite());
+        let half = T::of_f64(0.5);
+        let mid = JointVector::<N, T>::from_fn(|i, _| {
+            if pulled[i] {
+                half * (lower[i] + upper[i])
+            } else {
+                T::zero()
+            }
+        });
+        let problem = LmProblem {
+            target: input.target,
+            seed: input.seed,
+            seed_clamped: input.seed_clamped,
+            lower,
+            upper,
+            mid,
+            pulled,
+            rotational,
+            on_path,
+            redundant: self.null_space_gain > 0.0
+                && on_path.iter().filter(|&&p| p).count() > self.task.constraints(),
+        };
+        let first = self.evaluated(&problem, input.seed, &pose, &j0, 0)?;
+        Ok((problem, first))
+    }
+
+    /// The iterate at `q` with `μ = 1`: the start of an attempt from `q`
+    /// (a restart, or the next control period's warm start).
+    ///
+    /// # Errors
+    /// [`IkError::NonFiniteKinematics`] if FK or the Jacobian at `q` is not finite.
+    pub fn iterate_at<const N: usize, T: Real, R: Kinematics<N, T> + ?Sized>(
+        &self,
+        robot: &R,
+        problem: &LmProblem<N, T>,
+        q: &JointVector<N, T>,
+    ) -> Result<LmIterate<N, T>, IkError> {
+        let (pose, j) = robot.fk_jacobian(q);
+        self.evaluated(problem, *q, &pose, &j, 0)
+    }
+
+    /// The task error and Jacobian of `pose`, `j` at `q`.
+    fn evaluated<const N: usize, T: Real>(
+        &self,
+        problem: &LmProblem<N, T>,
+        q: JointVector<N, T>,
+        pose: &RigidTransform<T>,
+        j: &Jacobian<N, T>,
+        iteration: usize,
+    ) -> Result<LmIterate<N, T>, IkError> {
+        let t = self.task.error(pose, &problem.target, j);
+        let cost = T::of_f64(0.5) * t.e.norm_squared();
+        if !(cost.is_finite() && j.iter().all(|x| x.is_finite())) {
+            return Err(IkError::NonFiniteKinematics { iteration });
+        }
+        Ok(LmIterate {
+            q,
+            j: t.j,
+            e: t.e,
+            cost,
+            errors: (t.position, t.orientation),
+            mu: T::one(),
+        })
+    }
+
+    /// Whether `it` meets both [`tolerances`](Self::tolerances).
+    pub fn converged<const N: usize, T: Real>(&self, it: &LmIterate<N, T>) -> bool {
+        it.errors.0.as_f64() <= self.tolerances.position
+            && it.errors.1.as_f64() <= self.tolerances.orientation
+    }
+
+    /// One trial step of the iteration (see the type's docs): the damped
+    /// step from `it` with the joint limits and the null-space pull, one FK
+    /// and Jacobian at the trial point, and the trust update. It allocates
+    /// nothing and runs in the robot's scalar `T`, so one step per control
+    /// period fits a single-precision FPU. [`solve`](IkSolver::solve) is
+    /// these steps with the stall test and the random restarts around them
+    /// (in `f64` only: restarts draw `f64` configurations from [`SplitMix64`]).
+    ///
+    /// ```
+    /// use symdyn_runtime::{GenericRobot, Kinematics, Model};
+    /// use symdyn_runtime::ik::{LevenbergMarquardt, LmStep};
+    /// # let urdf = r#"<robot name="two"><link name="base"/><link name="a"/><link name="b"/>
+    /// #   <joint name="j1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+    /// #   <joint name="j2" type="continuous"><parent link="a"/><child link="b"/>
+    /// #     <origin xyz="0.4 0 0"/><axis xyz="0 0 1"/></joint></robot>"#;
+    /// # let robot = GenericRobot::<2>::new(Model::from_urdf_str(urdf, "<doc>").unwrap(), None).unwrap();
+    /// let lm = LevenbergMarquardt { task: symdyn_runtime::ik::Task::Position, ..Default::default() };
+    /// let target = robot.fk(&[0.5, 1.0].into());
+    /// let (problem, mut it) = lm.problem(&robot, &target, &[0.3, 0.8].into()).unwrap();
+    /// for _ in 0..20 {
+    ///     if lm.step(&robot, &problem, &mut it).unwrap() == LmStep::Converged {
+    ///         break;
+    ///     }
+    /// }
+    /// assert!(lm.converged(&it) && it.position_error() < 1e-6);
+    /// ```
+    ///
+    /// # Errors
+    /// [`IkError::NonFiniteKinematics`] (with `iteration` 0) if FK or the
+    /// Jacobian at the trial point is not finite.
+    pub fn step<const N: usize, T: Real, R: Kinematics<N, T> + ?Sized>(
+        &self,
+        robot: &R,
+        problem: &LmProblem<N, T>,
+        it: &mut LmIterate<N, T>,
+    ) -> Result<LmStep, IkError> {
+        if self.converged(it) {
+            return Ok(LmStep::Converged);
+        }
+        let c = T::of_f64;
+        let (grow, cap) = (c(10.0), c(1e12));
+        let lambda = it.mu * (c(self.error_damping) * it.cost + c(self.min_damping));
+        // Near the target (‖e‖² < 1e-4) the pull is negligible and the last
+        // Gauss-Newton steps skip its cost.
+        let pull = if problem.redundant && it.cost > c(0.5e-4) {
+            let g = c(self.null_space_gain) * it.e.norm();
+            Some(JointVector::<N, T>::from_fn(|i, _| {
+                if problem.pulled[i] {
+                    g * (problem.mid[i] - it.q[i])
+                } else {
+                    T::zero()
+                }
+            }))
+        } else {
+            None
+        };
+        let stepped = match self.joint_limits {
+            JointLimits::Clamp => limited_step(
+                &it.j,
+                &it.e,
+                lambda,
+                &it.q,
+                &problem.lower,
+                &problem.upper,
+                &problem.rotational,
+                pull.as_ref(),
+            ),
+            JointLimits::Ignore => match &pull {
+                None => damped_solve(&it.j, &it.e, lambda).map(|dq| it.q + dq),
+                Some(z) => damped_solve(&it.j, &(it.e - it.j * z), lambda).map(|dq| it.q + dq + z),
+            },
+        };
+        let Some(q) = stepped else {
+            it.mu = (it.mu * grow).min(cap);
+            return Ok(LmStep::Singular);
+        };
+        let (pose, j) = robot.fk_jacobian(&q);
+        let trial = self.evaluated(problem, q, &pose, &j, 0)?;
+        if trial.cost < it.cost {
+            let mu = (it.mu * c(0.1)).max(T::one());
+            *it = LmIterate { mu, ..trial };
+            Ok(LmStep::Accepted)
+        } else {
+            it.mu = (it.mu * grow).min(cap);
+            Ok(LmStep::Rejected)
+        }
+    }
 }
 
 impl IkSolver for LevenbergMarquardt {
@@ -174,108 +445,44 @@ impl IkSolver for LevenbergMarquardt {
         target: &RigidTransform,
         seed: &JointVector<N>,
     ) -> Result<IkSolution<N>, IkError> {
-        self.validate()?;
-        let input = prepare(robot, target, seed)?;
-        let target = input.target;
-        let (lower, upper) = (input.lower, input.upper);
-        let tol = self.tolerances;
-        let task = self.task;
+        let (problem, first) = self.problem(robot, target, seed)?;
+        let (lower, upper) = (problem.lower, problem.upper);
         let mut iterations = 0usize;
-
-        let evaluate =
-            |q: JointVector<N>, iterations: usize| -> Result<(Eval<N>, Jacobian<N>), IkError> {
-                let (pose, j) = robot.fk_jacobian(&q);
-                let t = task.error(&pose, &target, &j);
-                let cost = 0.5 * t.e.norm_squared();
-                if !(cost.is_finite() && j.iter().all(|x| x.is_finite())) {
-                    return Err(IkError::NonFiniteKinematics {
-                        iteration: iterations,
-                    });
-                }
-                let eval = Eval {
-                    q,
-                    j: t.j,
-                    e: t.e,
-                    cost,
-                    errors: (t.position, t.orientation),
-                };
-                Ok((eval, j))
-            };
-        let done = |ev: &Eval<N>| ev.errors.0 <= tol.position && ev.errors.1 <= tol.orientation;
+        // The error of a step carries the solve's iteration count.
+        let at = |e: IkError, iterations: usize| match e {
+            IkError::NonFiniteKinematics { .. } => IkError::NonFiniteKinematics {
+                iteration: iterations,
+            },
+            other => other,
+        };
 
         let mut rng = SplitMix64::new(self.seed);
-        let mut best: Option<Eval<N>> = None;
+        let mut best: Option<LmIterate<N>> = None;
         let mut restarts = 0;
-        let mut start = input.seed;
-        // Fixed by the robot's structure, read off the first Jacobian.
-        let mut structure: Option<([bool; N], [bool; N])> = None;
-        // The pull to mid-range (zero for unbounded joints and joints off the
-        // tip path), for the null-space term.
-        let mid = JointVector::<N>::from_fn(|i, _| {
-            if lower[i].is_finite() && upper[i].is_finite() {
-                0.5 * (lower[i] + upper[i])
-            } else {
-                f64::NAN
-            }
-        });
+        let mut start: Option<JointVector<N>> = None;
         loop {
-            let (mut cur, j0) = evaluate(start, iterations)?;
-            let (rotational, on_path) =
-                *structure.get_or_insert_with(|| (rotational_joints(&j0), path_joints(&j0)));
-            let redundant = self.null_space_gain > 0.0
-                && on_path.iter().filter(|&&p| p).count() > task.constraints();
-            let mut mu = 1.0f64;
+            let mut cur = match start {
+                None => first,
+                Some(q) => self
+                    .iterate_at(robot, &problem, &q)
+                    .map_err(|e| at(e, iterations))?,
+            };
             let mut since_progress = 0usize;
             let mut reference = cur.cost;
-            let mut converged = done(&cur);
+            let mut converged = self.converged(&cur);
             for _ in 0..self.max_iterations {
                 if converged {
                     break;
                 }
-                let lambda = mu * (self.error_damping * cur.cost + self.min_damping);
                 iterations += 1;
-                // Near the target (‖e‖² < 1e-4) the pull is negligible and
-                // the last Gauss-Newton steps skip its cost.
-                let pull = if redundant && cur.cost > 0.5e-4 {
-                    let g = self.null_space_gain * cur.e.norm();
-                    Some(JointVector::<N>::from_fn(|i, _| {
-                        if on_path[i] && mid[i].is_finite() {
-                            g * (mid[i] - cur.q[i])
-                        } else {
-                            0.0
-                        }
-                    }))
-                } else {
-                    None
-                };
-                let stepped = match self.joint_limits {
-                    JointLimits::Clamp => limited_step(
-                        &cur.j,
-                        &cur.e,
-                        lambda,
-                        &cur.q,
-                        &lower,
-                        &upper,
-                        &rotational,
-                        pull.as_ref(),
-                    ),
-                    JointLimits::Ignore => match &pull {
-                        None => damped_solve(&cur.j, &cur.e, lambda).map(|dq| cur.q + dq),
-                        Some(z) => damped_solve(&cur.j, &(cur.e - cur.j * z), lambda)
-                            .map(|dq| cur.q + dq + z),
-                    },
-                };
-                let Some(q) = stepped else {
-                    mu = (mu * 10.0).min(1e12);
-                    continue;
-                };
-                let (trial, _) = evaluate(q, iterations)?;
-                if trial.cost < cur.cost {
-                    cur = trial;
-                    mu = (mu * 0.1).max(1.0);
-                    converged = done(&cur);
-                } else {
-                    mu = (mu * 10.0).min(1e12);
+                match self
+                    .step(robot, &problem, &mut cur)
+                    .map_err(|e| at(e, iterations))?
+                {
+                    // No trial point: the stall test does not count it.
+                    LmStep::Singular => continue,
+                    LmStep::Accepted => converged = self.converged(&cur),
+                    LmStep::Rejected | LmStep::Converged => {}
                 }
                 if cur.cost < STALL_DECREASE * reference {
                     reference = cur.cost;
@@ -301,17 +508,17 @@ impl IkSolver for LevenbergMarquardt {
                     orientation_error,
                     restarts,
                     singular_iterations: 0,
-                    seed_clamped: input.seed_clamped,
-                    path_joints: on_path.iter().filter(|&&p| p).count(),
+                    seed_clamped: problem.seed_clamped,
+                    path_joints: problem.path_joints(),
                 });
             }
             restarts += 1;
-            let on_path = structure.map(|s| s.1).unwrap_or([true; N]);
+            let on_path = problem.on_path;
             // Joints off the tip path do not move the tip: they keep the
             // seed's values rather than being drawn at random.
-            start = JointVector::from_fn(|i, _| {
+            start = Some(JointVector::from_fn(|i, _| {
                 if !on_path[i] {
-                    return input.seed[i];
+                    return problem.seed[i];
                 }
                 let (lo, hi) = (lower[i], upper[i]);
                 match (lo.is_finite(), hi.is_finite()) {
@@ -320,7 +527,7 @@ impl IkSolver for LevenbergMarquardt {
                     (false, true) => rng.uniform(hi - 2.0 * core::f64::consts::PI, hi),
                     (false, false) => rng.uniform(-core::f64::consts::PI, core::f64::consts::PI),
                 }
-            });
+            }));
         }
     }
 }

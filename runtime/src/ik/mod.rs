@@ -50,7 +50,7 @@ mod rng;
 mod task;
 
 pub use closed_form::{PLANAR_2R_REACH_TOL, Planar2rSolutions, planar_2r};
-pub use levenberg_marquardt::LevenbergMarquardt;
+pub use levenberg_marquardt::{LevenbergMarquardt, LmIterate, LmProblem, LmStep};
 pub use newton::NewtonRaphson;
 pub use orientation::{OrientationError, analytic_jacobian, so3_error, zyz_error};
 pub use pseudo_inverse::PseudoInverse;
@@ -58,9 +58,7 @@ pub use rng::SplitMix64;
 pub use task::Task;
 pub(crate) use task::basis_across;
 
-#[cfg(not(feature = "std"))]
-use crate::math::Float;
-use crate::robot::{JointVector, Kinematics};
+use crate::robot::{JointVector, Kinematics, Real};
 use crate::so3;
 use symdyn_model::RigidTransform;
 
@@ -339,50 +337,56 @@ pub fn solve<const N: usize, R: Kinematics<N> + ?Sized>(
 }
 
 /// Validated solver input.
-pub(crate) struct Prepared<const N: usize> {
-    pub target: RigidTransform,
-    pub seed: JointVector<N>,
+pub(crate) struct Prepared<const N: usize, T = f64> {
+    pub target: RigidTransform<T>,
+    pub seed: JointVector<N, T>,
     pub seed_clamped: bool,
-    pub lower: JointVector<N>,
-    pub upper: JointVector<N>,
+    pub lower: JointVector<N, T>,
+    pub upper: JointVector<N, T>,
 }
 
-/// Checks target, seed and limits (see the module docs).
-pub(crate) fn prepare<const N: usize, R: Kinematics<N> + ?Sized>(
+/// Checks target, seed and limits (see the module docs), in the robot's
+/// scalar `T` (errors report values widened to `f64`).
+pub(crate) fn prepare<const N: usize, T: Real, R: Kinematics<N, T> + ?Sized>(
     robot: &R,
-    target: &RigidTransform,
-    seed: &JointVector<N>,
-) -> Result<Prepared<N>, IkError> {
+    target: &RigidTransform<T>,
+    seed: &JointVector<N, T>,
+) -> Result<Prepared<N, T>, IkError> {
     if !(target.rotation.iter().all(|x| x.is_finite())
         && target.translation.iter().all(|x| x.is_finite()))
     {
         return Err(IkError::NonFiniteTarget);
     }
-    let (deviation, determinant) = so3::orthonormality_error(&target.rotation);
+    let (deviation, determinant) = so3::generic::orthonormality_error(&target.rotation);
+    let (deviation, determinant) = (deviation.as_f64(), determinant.as_f64());
     if deviation > ROTATION_TOLERANCE || (determinant - 1.0).abs() > ROTATION_TOLERANCE {
         return Err(IkError::NotARotation {
             deviation,
             determinant,
         });
     }
-    let rotation = so3::orthonormalize(&target.rotation).ok_or(IkError::NotARotation {
+    let rotation = so3::generic::orthonormalize(&target.rotation).ok_or(IkError::NotARotation {
         deviation,
         determinant,
     })?;
     let (lower, upper) = (robot.q_min(), robot.q_max());
     for j in 0..N {
         let (lo, hi) = (lower[j], upper[j]);
-        if lo.is_nan() || hi.is_nan() || lo > hi {
+        // NaN in either, or lo > hi.
+        if lo
+            .partial_cmp(&hi)
+            .is_none_or(|o| o == core::cmp::Ordering::Greater)
+        {
             return Err(IkError::InvalidLimits {
                 joint: j,
-                lower: lo,
-                upper: hi,
+                lower: lo.as_f64(),
+                upper: hi.as_f64(),
             });
         }
         if !seed[j].is_finite() {
             return Err(IkError::NonFiniteSeed {
                 joint: j,
-                value: seed[j],
+                value: seed[j].as_f64(),
             });
         }
     }
@@ -430,26 +434,28 @@ pub(crate) fn check_tolerances(t: &Tolerances) -> Result<(), IkError> {
 /// such a joint's column is a unit axis (angular part, revolute) or a unit
 /// translation (prismatic) in every configuration; a joint off the path has
 /// a zero column in every configuration.
-pub(crate) fn path_joints<const N: usize>(j: &crate::robot::Jacobian<N>) -> [bool; N] {
-    core::array::from_fn(|i| j.column(i).norm_squared() > 0.25)
+pub(crate) fn path_joints<const N: usize, T: Real>(j: &crate::robot::Jacobian<N, T>) -> [bool; N] {
+    core::array::from_fn(|i| j.column(i).norm_squared() > T::of_f64(0.25))
 }
 
 /// Which joints are rotational, read off the geometric Jacobian: a revolute
 /// joint's angular column is its unit axis, a prismatic joint's is zero.
-pub(crate) fn rotational_joints<const N: usize>(j: &crate::robot::Jacobian<N>) -> [bool; N] {
-    core::array::from_fn(|i| j.fixed_view::<3, 1>(3, i).norm_squared() > 0.25)
+pub(crate) fn rotational_joints<const N: usize, T: Real>(
+    j: &crate::robot::Jacobian<N, T>,
+) -> [bool; N] {
+    core::array::from_fn(|i| j.fixed_view::<3, 1>(3, i).norm_squared() > T::of_f64(0.25))
 }
 
 /// `q` moved into the limits: a rotational joint outside them is first shifted
 /// by a multiple of 2π (the same pose) if that lands inside; what is still
 /// outside is clamped.
-pub(crate) fn enforce_limits<const N: usize>(
-    q: &JointVector<N>,
-    lower: &JointVector<N>,
-    upper: &JointVector<N>,
+pub(crate) fn enforce_limits<const N: usize, T: Real>(
+    q: &JointVector<N, T>,
+    lower: &JointVector<N, T>,
+    upper: &JointVector<N, T>,
     rotational: &[bool; N],
-) -> JointVector<N> {
-    const TAU: f64 = 2.0 * core::f64::consts::PI;
+) -> JointVector<N, T> {
+    let tau = T::of_f64(2.0 * core::f64::consts::PI);
     JointVector::from_fn(|i, _| {
         let (x, lo, hi) = (q[i], lower[i], upper[i]);
         if x >= lo && x <= hi {
@@ -457,9 +463,9 @@ pub(crate) fn enforce_limits<const N: usize>(
         }
         if rotational[i] {
             let y = if x < lo {
-                x + TAU * ((lo - x) / TAU).ceil()
+                x + tau * ((lo - x) / tau).ceil()
             } else {
-                x - TAU * ((x - hi) / TAU).ceil()
+                x - tau * ((x - hi) / tau).ceil()
             };
             if y >= lo && y <= hi {
                 return y;
@@ -479,16 +485,16 @@ pub(crate) fn enforce_limits<const N: usize>(
 /// Returns the new configuration, or `None` if the 6×6 system is not positive
 /// definite.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn limited_step<const N: usize>(
-    j: &crate::robot::Jacobian<N>,
-    e: &nalgebra::Vector6<f64>,
-    lambda: f64,
-    q: &JointVector<N>,
-    lower: &JointVector<N>,
-    upper: &JointVector<N>,
+pub(crate) fn limited_step<const N: usize, T: Real>(
+    j: &crate::robot::Jacobian<N, T>,
+    e: &nalgebra::Vector6<T>,
+    lambda: T,
+    q: &JointVector<N, T>,
+    lower: &JointVector<N, T>,
+    upper: &JointVector<N, T>,
     rotational: &[bool; N],
-    pull: Option<&JointVector<N>>,
-) -> Option<JointVector<N>> {
+    pull: Option<&JointVector<N, T>>,
+) -> Option<JointVector<N, T>> {
     let mut jm = *j;
     let mut r = *e;
     let mut fixed = [false; N];
@@ -497,7 +503,8 @@ pub(crate) fn limited_step<const N: usize>(
         let dq = match pull {
             None => pseudo_inverse::damped_solve(&jm, &r, lambda)?,
             Some(z) => {
-                let z = JointVector::<N>::from_fn(|i, _| if fixed[i] { 0.0 } else { z[i] });
+                let z =
+                    JointVector::<N, T>::from_fn(|i, _| if fixed[i] { T::zero() } else { z[i] });
                 pseudo_inverse::damped_solve(&jm, &(r - jm * z), lambda)? + z
             }
         };
@@ -509,13 +516,13 @@ pub(crate) fn limited_step<const N: usize>(
             }
             let unclamped = q[i] + dq[i];
             // enforce_limits clamps only when no 2π shift fits.
-            let shifted = (trial[i] - unclamped).abs() > 1.0;
+            let shifted = (trial[i] - unclamped).abs() > T::one();
             if trial[i] != unclamped && !shifted {
                 fixed[i] = true;
                 changed = true;
                 let moved = trial[i] - q[i];
                 r -= j.column(i) * moved;
-                jm.column_mut(i).fill(0.0);
+                jm.column_mut(i).fill(T::zero());
                 out[i] = trial[i];
             }
         }

@@ -15,7 +15,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::robot::Jacobian;
+use crate::robot::{Jacobian, Real};
 use crate::so3;
 use symdyn_model::RigidTransform;
 
@@ -42,10 +42,10 @@ pub enum OrientationError {
 /// let e = so3_error(&pose, &target);
 /// assert!((e[0] - 1.0).abs() < 1e-15 && (e[5] - 0.5).abs() < 1e-15);
 /// ```
-pub fn so3_error(pose: &RigidTransform, target: &RigidTransform) -> Vector6<f64> {
+pub fn so3_error<T: Real>(pose: &RigidTransform<T>, target: &RigidTransform<T>) -> Vector6<T> {
     let dp = target.translation - pose.translation;
     let r_err = pose.rotation.transpose() * target.rotation;
-    let xi = pose.rotation * so3::log(&r_err);
+    let xi = pose.rotation * so3::generic::log(&r_err);
     Vector6::new(dp.x, dp.y, dp.z, xi.x, xi.y, xi.z)
 }
 

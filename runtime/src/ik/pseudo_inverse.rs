@@ -12,7 +12,7 @@ use nalgebra::{SMatrix, SVector, Vector6};
 
 #[cfg(not(feature = "std"))]
 use crate::math::Float;
-use crate::robot::{Jacobian, JointVector};
+use crate::robot::{Jacobian, JointVector, Real};
 
 /// How `J⁺` in `Δq = κ J⁺ e` is formed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,18 +84,19 @@ impl PseudoInverse {
 /// `N ≥ 6` (redundant arms), the `N×N` one for `N < 6`. (For `N < 6`, `J Jᵀ`
 /// has a null space, the 6×6 system's condition is `~σ²/μ`, and the push-through
 /// form would lose digits as `μ → 0`.) `None` if the system is not numerically
-/// positive definite (a pivot ≤ 0 or NaN).
-pub(crate) fn damped_solve<const N: usize>(
-    j: &Jacobian<N>,
-    e: &Vector6<f64>,
-    mu: f64,
-) -> Option<JointVector<N>> {
+/// positive definite (a pivot ≤ 0 or NaN). Generic over the scalar: the
+/// Levenberg-Marquardt step runs in `f32` too.
+pub(crate) fn damped_solve<const N: usize, T: Real>(
+    j: &Jacobian<N, T>,
+    e: &Vector6<T>,
+    mu: T,
+) -> Option<JointVector<N, T>> {
     if N >= 6 {
         // Lower triangle of A = J Jᵀ + μ I.
-        let mut a = SMatrix::<f64, 6, 6>::zeros();
+        let mut a = SMatrix::<T, 6, 6>::zeros();
         for r in 0..6 {
             for c in 0..=r {
-                let mut s = 0.0;
+                let mut s = T::zero();
                 for k in 0..N {
                     s += j[(r, k)] * j[(c, k)];
                 }
@@ -107,7 +108,7 @@ pub(crate) fn damped_solve<const N: usize>(
         Some(j.transpose() * y)
     } else {
         // Lower triangle of A = JᵀJ + μ I.
-        let mut a = SMatrix::<f64, N, N>::zeros();
+        let mut a = SMatrix::<T, N, N>::zeros();
         for r in 0..N {
             for c in 0..=r {
                 a[(r, c)] = j.column(r).dot(&j.column(c));
@@ -120,21 +121,22 @@ pub(crate) fn damped_solve<const N: usize>(
 
 /// Solves `A x = b` for symmetric positive definite `A`, of which only the
 /// lower triangle is read, by an in-place Cholesky factorisation `A = L Lᵀ`.
-fn cholesky_solve<const M: usize>(
-    mut a: SMatrix<f64, M, M>,
-    mut b: SVector<f64, M>,
-) -> Option<SVector<f64, M>> {
+fn cholesky_solve<const M: usize, T: Real>(
+    mut a: SMatrix<T, M, M>,
+    mut b: SVector<T, M>,
+) -> Option<SVector<T, M>> {
     for k in 0..M {
         let mut d = a[(k, k)];
         for p in 0..k {
             d -= a[(k, p)] * a[(k, p)];
         }
-        if d.is_nan() || d <= 0.0 {
+        // A pivot ≤ 0 or NaN.
+        if d.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             return None;
         }
         let d = d.sqrt();
         a[(k, k)] = d;
-        let inv = 1.0 / d;
+        let inv = T::one() / d;
         for r in (k + 1)..M {
             let mut s = a[(r, k)];
             for p in 0..k {

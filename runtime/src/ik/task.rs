@@ -9,9 +9,7 @@
 
 use nalgebra::{Matrix3, Vector3, Vector6};
 
-#[cfg(not(feature = "std"))]
-use crate::math::Float;
-use crate::robot::Jacobian;
+use crate::robot::{Jacobian, Real};
 use symdyn_model::RigidTransform;
 
 use super::IkError;
@@ -50,18 +48,18 @@ pub enum Task {
 /// The error of one pose against a target under a [`Task`], with the task's
 /// Jacobian rows.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct TaskError<const N: usize> {
+pub(crate) struct TaskError<const N: usize, T = f64> {
     /// The task error; rows the task does not constrain are zero.
-    pub e: Vector6<f64>,
+    pub e: Vector6<T>,
     /// The task Jacobian (`∂e/∂q` up to sign, the rows of `J` that matter);
     /// unconstrained rows are zero.
-    pub j: Jacobian<N>,
+    pub j: Jacobian<N, T>,
     /// The constrained part of the position error, m.
-    pub position: f64,
+    pub position: T,
     /// The constrained part of the orientation error, rad: the geodesic angle
     /// (pose), the angle between tool axis and target axis (pointing), the
     /// norm of the weighted rotation components (weights), 0 (position).
-    pub orientation: f64,
+    pub orientation: T,
 }
 
 impl Task {
@@ -133,19 +131,21 @@ impl Task {
     /// assert!(Task::PositionAxis(Vector3::z()).errors(&pose, &target).1 < 1e-15);
     /// assert!((Task::Pose.errors(&pose, &target).1 - 0.7).abs() < 1e-15);
     /// ```
-    pub fn errors(&self, pose: &RigidTransform, target: &RigidTransform) -> (f64, f64) {
-        let t = self.error(pose, target, &Jacobian::<1>::zeros());
+    pub fn errors<T: Real>(&self, pose: &RigidTransform<T>, target: &RigidTransform<T>) -> (T, T) {
+        let t = self.error(pose, target, &Jacobian::<1, T>::zeros());
         (t.position, t.orientation)
     }
 
     /// The task error of `pose` against `target` and the task Jacobian from
-    /// the geometric Jacobian `j` (both in base axes).
-    pub(crate) fn error<const N: usize>(
+    /// the geometric Jacobian `j` (both in base axes), in their scalar `T`
+    /// (the task's own axis and weights are rounded to it).
+    pub(crate) fn error<const N: usize, T: Real>(
         &self,
-        pose: &RigidTransform,
-        target: &RigidTransform,
-        j: &Jacobian<N>,
-    ) -> TaskError<N> {
+        pose: &RigidTransform<T>,
+        target: &RigidTransform<T>,
+        j: &Jacobian<N, T>,
+    ) -> TaskError<N, T> {
+        let zero = T::zero();
         match self {
             Task::Pose => {
                 let e = so3_error(pose, target);
@@ -159,16 +159,16 @@ impl Task {
             Task::Position => {
                 let dp = target.translation - pose.translation;
                 let mut jt = *j;
-                jt.fixed_rows_mut::<3>(3).fill(0.0);
+                jt.fixed_rows_mut::<3>(3).fill(zero);
                 TaskError {
-                    e: Vector6::new(dp.x, dp.y, dp.z, 0.0, 0.0, 0.0),
+                    e: Vector6::new(dp.x, dp.y, dp.z, zero, zero, zero),
                     j: jt,
                     position: dp.norm(),
-                    orientation: 0.0,
+                    orientation: zero,
                 }
             }
             Task::PositionAxis(u) => {
-                let u = u.normalize();
+                let u = u.map(T::of_f64).normalize();
                 let a = pose.rotation * u;
                 let ad = target.rotation * u;
                 // The rotation turning a onto a_d by the shortest way:
@@ -177,9 +177,9 @@ impl Task {
                 // ω along a turns the tool about its own axis and is free.
                 let c = a.cross(&ad);
                 let angle = c.norm().atan2(a.dot(&ad));
-                let xi = if c.norm() > 0.0 {
+                let xi = if c.norm() > zero {
                     c * (angle / c.norm())
-                } else if a.dot(&ad) < 0.0 {
+                } else if a.dot(&ad) < zero {
                     // Antiparallel: any direction across a.
                     perpendicular(&a) * angle
                 } else {
@@ -188,7 +188,7 @@ impl Task {
                 let (b1, b2) = basis_across(&a);
                 let dp = target.translation - pose.translation;
                 let mut jt = *j;
-                let jw: Matrix3<f64> = Matrix3::from_rows(&[
+                let jw: Matrix3<T> = Matrix3::from_rows(&[
                     b1.transpose(),
                     b2.transpose(),
                     Vector3::zeros().transpose(),
@@ -196,18 +196,19 @@ impl Task {
                 let rows = jw * j.fixed_rows::<3>(3);
                 jt.fixed_rows_mut::<3>(3).copy_from(&rows);
                 TaskError {
-                    e: Vector6::new(dp.x, dp.y, dp.z, b1.dot(&xi), b2.dot(&xi), 0.0),
+                    e: Vector6::new(dp.x, dp.y, dp.z, b1.dot(&xi), b2.dot(&xi), zero),
                     j: jt,
                     position: dp.norm(),
                     orientation: angle,
                 }
             }
             Task::Weighted(w) => {
+                let w = w.map(T::of_f64);
                 let full = so3_error(pose, target);
                 let mut jt = *j;
-                let (mut p2, mut r2) = (0.0, 0.0);
+                let (mut p2, mut r2) = (zero, zero);
                 for r in 0..6 {
-                    if w[r] != 0.0 {
+                    if w[r] != zero {
                         if r < 3 {
                             p2 += full[r] * full[r];
                         } else {
@@ -228,7 +229,7 @@ impl Task {
 }
 
 /// A unit vector perpendicular to the unit vector `a`.
-pub(crate) fn perpendicular(a: &Vector3<f64>) -> Vector3<f64> {
+pub(crate) fn perpendicular<T: Real>(a: &Vector3<T>) -> Vector3<T> {
     // Cross with the base axis least aligned with a: never degenerate.
     let e = if a.x.abs() <= a.y.abs() && a.x.abs() <= a.z.abs() {
         Vector3::x()
@@ -241,7 +242,7 @@ pub(crate) fn perpendicular(a: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// An orthonormal pair `(b1, b2)` across the unit vector `a`.
-pub(crate) fn basis_across(a: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+pub(crate) fn basis_across<T: Real>(a: &Vector3<T>) -> (Vector3<T>, Vector3<T>) {
     let b1 = perpendicular(a);
     (b1, a.cross(&b1))
 }
