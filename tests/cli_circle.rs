@@ -323,3 +323,73 @@ fn simulate_prints_the_steady_state_table() {
         );
     }
 }
+
+/// Tip tracking error `|p − p_ref|` of circle.csv's rows: max and RMS, m.
+fn tracking(rows: &[Vec<f64>]) -> (f64, f64) {
+    let e: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            ((r[19] - r[22]).powi(2) + (r[20] - r[23]).powi(2) + (r[21] - r[24]).powi(2)).sqrt()
+        })
+        .collect();
+    let max = e.iter().copied().fold(0.0, f64::max);
+    let rms = (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt();
+    (max, rms)
+}
+
+/// `--controller-scalar f32`: computed torque and its model (the UR5e
+/// emitted in f32) in single precision, the plant in f64. The torques
+/// differ from the f64 run's (the f32 controller is the one running), and
+/// the tracking error stays within twice the f64 run's, max and RMS: the
+/// f32 rounding of the state (≈ 2⁻²⁴ · 3 rad ≈ 2e-7 rad at the controller's
+/// input) is far below the f64 run's 9e-5 rad joint tracking error.
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: two 4 s closed-loop simulations"
+)]
+#[test]
+fn circle_with_an_f32_controller_tracks_as_the_f64_one() {
+    let run = |scalar: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = symdyn()
+            .args([
+                "circle",
+                "--no-plots",
+                "--controller-scalar",
+                scalar,
+                "--out",
+            ])
+            .arg(dir.path())
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert!(
+            out.status.success(),
+            "{stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (stdout, csv_rows(dir.path()))
+    };
+    let (text64, rows64) = run("f64");
+    let (text32, rows32) = run("f32");
+    assert!(text32.contains("in f32"), "{text32}");
+    assert!(!text64.contains("in f32"), "{text64}");
+    assert_eq!(rows32.len(), rows64.len());
+    let tau_differs = rows32
+        .iter()
+        .zip(&rows64)
+        .any(|(a, b)| a[13..19] != b[13..19]);
+    assert!(tau_differs, "the f32 run's torques are the f64 run's");
+    let ((max64, rms64), (max32, rms32)) = (tracking(&rows64), tracking(&rows32));
+    println!("f64: max {max64:e} m, RMS {rms64:e} m; f32: max {max32:e} m, RMS {rms32:e} m");
+    assert!(max32 <= 2.0 * max64, "f32 max {max32:e} vs f64 {max64:e}");
+    assert!(rms32 <= 2.0 * rms64, "f32 RMS {rms32:e} vs f64 {rms64:e}");
+    // Only the UR5e has an f32 model.
+    let out = symdyn()
+        .args(["circle", "--robot", "panda", "--controller-scalar", "f32"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("emitted in f32"), "{stderr}");
+}

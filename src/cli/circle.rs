@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
 use nalgebra::{Matrix3, Vector3};
-use symdyn::generated::{Hobby5, Panda, Ur5e};
+use symdyn::generated::{Hobby5, Panda, Ur5e, Ur5eF32};
 use symdyn::runtime::control::{Reference, ScaledGravity};
 use symdyn::runtime::identify::model_with_payload_at;
 use symdyn::runtime::ik;
@@ -31,7 +31,7 @@ use symdyn::runtime::{Dynamics, GenericRobot, JointVector, Kinematics, so3};
 
 use super::CliError;
 use super::args::{IntegratorArg, check_positive, create_out_dir, num, sample_count};
-use super::controller::{self, ControllerGains, ControllerKind, Tuning};
+use super::controller::{self, ControllerGains, ControllerKind, NoF32, Tuning};
 use super::progress::Progress;
 use super::robot::{RobotInfo, Selected, joint_vector, select};
 use super::task::{self as task_arg, TaskKind};
@@ -52,6 +52,16 @@ pub enum PlaneArg {
     Xy,
 }
 
+/// The controller's scalar.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScalarArg {
+    /// Double precision, the controller on the generated UR5e.
+    F64,
+    /// Single precision: the controller and its model (the UR5e emitted in
+    /// f32) in f32, the plant in f64.
+    F32,
+}
+
 #[derive(Args, Debug)]
 pub struct CircleArgs {
     /// Bundled robot with generated dynamics: ur5e, panda or hobby5.
@@ -67,6 +77,12 @@ pub struct CircleArgs {
     /// Controller.
     #[arg(long, value_enum, default_value_t = ControllerKind::Ct)]
     controller: ControllerKind,
+    /// The controller's scalar: f64, or f32 (the controller and its model,
+    /// the UR5e emitted in f32, run in single precision; the state is
+    /// rounded to f32 at its input and the torque widened at its output;
+    /// the plant stays f64). f32 needs the bundled ur5e.
+    #[arg(long, value_enum, default_value_t = ScalarArg::F64)]
+    controller_scalar: ScalarArg,
     /// Duration of the lap, s.
     #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
     period: f64,
@@ -139,27 +155,41 @@ pub struct CircleArgs {
 }
 
 pub fn run(a: CircleArgs) -> Result<(), CliError> {
-    match select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())? {
-        Selected::Ur5e(i) => run_robot(&Ur5e, &i, &a),
-        Selected::Panda(i) => run_robot(&Panda, &i, &a),
-        Selected::Hobby5(i) => run_robot(&Hobby5, &i, &a),
-        Selected::Generic6(r, i) => run_robot(r.as_ref(), &i, &a),
-        Selected::Generic7(r, i) => run_robot(r.as_ref(), &i, &a),
+    let selected = select(&a.robot, a.urdf.as_deref(), a.tip.as_deref())?;
+    let f32_model = matches!(selected, Selected::Ur5e(_));
+    if a.controller_scalar == ScalarArg::F32 && !f32_model {
+        return Err(
+            "--controller-scalar f32 needs a model emitted in f32; the bundled ur5e \
+                    (with its generated tip) has one, other robots run the controller in f64"
+                .into(),
+        );
+    }
+    let none = None::<&NoF32>;
+    match selected {
+        Selected::Ur5e(i) => run_robot(&Ur5e, Some(&Ur5eF32), &i, &a),
+        Selected::Panda(i) => run_robot(&Panda, none, &i, &a),
+        Selected::Hobby5(i) => run_robot(&Hobby5, none, &i, &a),
+        Selected::Generic6(r, i) => run_robot(r.as_ref(), none, &i, &a),
+        Selected::Generic7(r, i) => run_robot(r.as_ref(), none, &i, &a),
     }
 }
 
-/// Plan, simulate, measure, report.
-fn run_robot<const N: usize, R>(
+/// Plan, simulate, measure, report. `model32` is the robot in `f32`, for
+/// `--controller-scalar f32`.
+fn run_robot<const N: usize, R, M32>(
     robot: &R,
+    model32: Option<&M32>,
     info: &RobotInfo<N>,
     a: &CircleArgs,
 ) -> Result<(), CliError>
 where
     R: Dynamics<N> + Clone + Sync,
+    M32: Dynamics<N, f32> + Clone,
 {
     let mut task = Task::from_args(a, info)?;
     let plan = plan(robot, &mut task, a, &info.name)?;
-    let run = simulate(robot, info, a, &task, &plan.path)?;
+    let model32 = model32.filter(|_| a.controller_scalar == ScalarArg::F32);
+    let run = simulate(robot, model32, info, a, &task, &plan.path)?;
     if let Some(e) = &run.failure {
         return Err(report::failed_run(&a.out, &run.rows, e));
     }
@@ -497,9 +527,12 @@ struct Run<const N: usize> {
 const PID_KI: f64 = 0.25;
 
 /// Simulates the plant (with the payload) under the chosen controller (with
-/// the scaled gravity model) from rest at the first path point.
-fn simulate<const N: usize, R>(
+/// the scaled gravity model) from rest at the first path point; with
+/// `model32`, the controller runs in `f32` on it (gains tuned in `f64` on
+/// the `f64` model and rounded).
+fn simulate<const N: usize, R, M32>(
     robot: &R,
+    model32: Option<&M32>,
     info: &RobotInfo<N>,
     a: &CircleArgs,
     task: &Task<N>,
@@ -507,6 +540,7 @@ fn simulate<const N: usize, R>(
 ) -> Result<Run<N>, CliError>
 where
     R: Dynamics<N> + Clone,
+    M32: Dynamics<N, f32> + Clone,
 {
     let circle = &task.circle;
     // The payload enters the plant through its inertial parameters (the
@@ -536,7 +570,11 @@ where
         ki: PID_KI,
     };
     let gains = ControllerGains::at_pose(&model, &q0, &info.effort, tuning);
-    let mut controller = controller::build(a.controller, &model, path, &gains);
+    let model32 = model32.map(|m| ScaledGravity::new(m.clone(), a.gravity_scale));
+    let mut controller = match &model32 {
+        None => controller::build(a.controller, &model, path, &gains),
+        Some(m) => controller::build_f32(a.controller, m, path, &gains),
+    };
     let limits = (!a.no_torque_limits).then_some(info.effort);
     let config = SimConfig {
         dt: a.dt,

@@ -11,7 +11,8 @@ use symdyn::runtime::simulate::{Integrator, SimError};
 use symdyn::runtime::trajectory::Circle;
 
 use super::{
-    CircleArgs, ControllerKind, Metrics, PathQuality, Plan, RobotInfo, Row, Run, Task, Tracking,
+    CircleArgs, ControllerKind, Metrics, PathQuality, Plan, RobotInfo, Row, Run, ScalarArg, Task,
+    Tracking,
 };
 use crate::cli::CliError;
 use crate::cli::plot::{LinePlot, PALETTE, Series};
@@ -127,7 +128,16 @@ fn setup<const N: usize>(
             "Kp_i = M_ii ω², Kd_i = 2ζ M_ii ω, Ki_i = 0.25 M_ii ω³, |Ki ∫e| ≤ ½ effort".into()
         }
     };
-    let _ = writeln!(out, "symdyn circle: {} — {}", name, a.controller.describe());
+    let scalar = match a.controller_scalar {
+        ScalarArg::F64 => "",
+        ScalarArg::F32 => ", in f32 (the UR5e emitted in f32; plant in f64)",
+    };
+    let _ = writeln!(
+        out,
+        "symdyn circle: {} — {}{scalar}",
+        name,
+        a.controller.describe()
+    );
     let _ = writeln!(
         out,
         "  gains: ω = {} rad/s, ζ = {}: {gains}",
