@@ -76,6 +76,12 @@ pub mod ur5e_f32 {
     include!(concat!(env!("OUT_DIR"), "/ur5e_f32.rs"));
 }
 
+symdyn_runtime::impl_generated_robot!(
+    /// The UR5e in single precision: [`Kinematics`](symdyn_runtime::Kinematics)
+    /// and [`Dynamics`](symdyn_runtime::Dynamics) in `f32` ([`ur5e_f32`]).
+    pub struct Ur5eF32 => ur5e_f32
+);
+
 /// The UR5e module generated with every function split into `#[inline(never)]`
 /// parts of at most 64 statements (a test of the splitting; use [`ur5e`]).
 #[doc(hidden)]
