@@ -117,8 +117,8 @@ fn main() {
     let lanes = ur5e_f32::batch::inverse_dynamics(&qd.f32_l8[0], &q.f32_l8[1], &qdd.f32_l8[2]);
     for k in 0..8 {
         let one = ur5e_f32::inverse_dynamics(&qd.f32[k], &q.f32[8 + k], &qdd.f32[16 + k]);
-        for i in 0..N {
-            assert_eq!(lanes[i][k].to_bits(), one[i].to_bits(), "lane {k}");
+        for (lane, scalar) in lanes.iter().zip(one) {
+            assert_eq!(lane[k].to_bits(), scalar.to_bits(), "lane {k}");
         }
     }
     let mut c = Criterion::default()

@@ -183,6 +183,7 @@ fn hostile_names_give_exactly_the_intended_items() {
     ];
     let mut expected: BTreeSet<String> = [
         "ROBOT_NAME",
+        "Scalar",
         "DOF",
         "JOINT_NAMES",
         "JOINT_TYPES",
@@ -229,6 +230,10 @@ fn hostile_names_give_exactly_the_intended_items() {
             syn::Item::Fn(f) => (
                 f.sig.ident.to_string(),
                 matches!(f.vis, syn::Visibility::Public(_)),
+            ),
+            syn::Item::Type(t) => (
+                t.ident.to_string(),
+                matches!(t.vis, syn::Visibility::Public(_)),
             ),
             other => panic!("unexpected item: {}", other.to_token_stream()),
         };

@@ -297,7 +297,7 @@ impl Study {
             &[&q, &v, &tau],
             &[&q32, &v32, &tau32],
         );
-        let gravity = (self.gravity.len() > 0 && norm(&g64) > 0.0).then(|| relative(&g32, &g64));
+        let gravity = (!self.gravity.is_empty() && norm(&g64) > 0.0).then(|| relative(&g32, &g64));
         StateErrors {
             near_singular,
             fk_position: p_err,
