@@ -3,7 +3,8 @@
 //! The robot model that symdyn's generator and its generic algorithms share,
 //! so that the two can never disagree about the robot:
 //!
-//! - [`Model`]: the kinematic tree after loading a URDF ([`Model::from_urdf_file`]),
+//! - [`Model`]: the kinematic tree after loading a URDF or MJCF file
+//!   ([`Model::from_file`], [`Model::from_urdf_file`], [`Model::from_mjcf_file`]),
 //!   fixed joints merged, validated, with every error naming the file, the
 //!   element and the problem ([`ModelError`]);
 //! - [`joint`]: joint models with their configuration and velocity sizes
@@ -16,7 +17,7 @@
 //! It depends on no other symdyn crate.
 //!
 //! Features: `std` (default) is the [`Model`], its joints and errors and
-//! URDF loading. Without it the crate is `#![no_std]` and holds what a robot
+//! URDF and MJCF loading. Without it the crate is `#![no_std]` and holds what a robot
 //! needs at run time, with nothing but `core`: [`RigidTransform`], [`Inertia`]
 //! and the [`spatial`] algebra (symdyn-runtime's IK, control and simulation
 //! over generated robots build on that). `testing` (implies `std`): random
@@ -48,6 +49,8 @@ pub mod inertia;
 #[cfg(feature = "std")]
 pub mod joint;
 #[cfg(feature = "std")]
+mod mjcf;
+#[cfg(feature = "std")]
 pub mod model;
 #[cfg(feature = "std")]
 pub mod params;
@@ -68,6 +71,8 @@ pub use error::{ModelError, ModelErrorKind, ModelWarning};
 pub use inertia::Inertia;
 #[cfg(feature = "std")]
 pub use joint::{Joint, JointKind, Mimic, axis_angle, quaternion_to_rotation};
+#[cfg(feature = "std")]
+pub use mjcf::{WORLD_LINK, is_mjcf};
 #[cfg(feature = "std")]
 pub use model::{Base, LinkFrame, Model};
 pub use spatial::{Force, Motion, SpatialInertia};

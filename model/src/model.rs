@@ -1,8 +1,8 @@
 //! The kinematic tree of a robot, as both the generator and the generic
 //! algorithms see it.
 //!
-//! A [`Model`] is built once from a URDF file ([`Model::from_urdf_file`]) and
-//! never changes afterwards. Fixed joints are merged away: every body of the
+//! A [`Model`] is built once from a URDF or MJCF file ([`Model::from_file`])
+//! and never changes afterwards. Fixed joints are merged away: every body of the
 //! model is moved by exactly one joint, so joints and bodies share one index
 //! `0..bodies()`, in depth-first order from the root link (URDF child order).
 //! Body `i` is the child link of joint `i` with the links rigidly attached
@@ -152,6 +152,107 @@ impl Model {
             )
         })?;
         Self::from_urdf_str_with_base(&text, &source, base)
+    }
+
+    /// Loads and validates a robot file, URDF or MJCF, told apart by the
+    /// root element (`<mujoco>` is MJCF, anything else is read as URDF), so
+    /// that every tool that takes a robot file takes both.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
+        Self::from_file_inner(path.as_ref(), None)
+    }
+
+    /// [`Model::from_file`] with the given base. For MJCF a free joint in
+    /// the file already makes the base floating; [`Base::Floating`] adds a
+    /// free-flyer to a model without one, as for URDF.
+    pub fn from_file_with_base(path: impl AsRef<Path>, base: Base) -> Result<Self, ModelError> {
+        Self::from_file_inner(path.as_ref(), Some(base))
+    }
+
+    fn from_file_inner(path: &Path, base: Option<Base>) -> Result<Self, ModelError> {
+        let source = path.display().to_string();
+        let text = read(path, &source)?;
+        let base = base.unwrap_or_default();
+        if crate::mjcf::is_mjcf(&text) {
+            crate::mjcf::build_model(&text, &source, &dir_of(path), base)
+        } else {
+            crate::urdf::build_model_with(&text, &source, base)
+        }
+    }
+
+    /// Loads and validates an MJCF (MuJoCo XML) file; includes and meshes
+    /// are found relative to its directory (and `<compiler meshdir>`).
+    pub fn from_mjcf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
+        Self::from_mjcf_file_with_base(path, Base::Fixed)
+    }
+
+    /// [`Model::from_mjcf_file`] with the given base: [`Base::Floating`]
+    /// adds a free-flyer when the file has no free joint of its own.
+    pub fn from_mjcf_file_with_base(
+        path: impl AsRef<Path>,
+        base: Base,
+    ) -> Result<Self, ModelError> {
+        let path = path.as_ref();
+        let source = path.display().to_string();
+        let text = read(path, &source)?;
+        crate::mjcf::build_model(&text, &source, &dir_of(path), base)
+    }
+
+    /// Parses and validates MJCF text; `source` names it in messages, and
+    /// its directory (the current one for a bare name) is where `<include>`
+    /// files and meshes are looked for.
+    ///
+    /// The file decides the base: a free joint at a child of the world body
+    /// makes it floating (that body the root link, the free joint
+    /// [`JointKind::FreeFlyer`] under the file's name). Otherwise the base is
+    /// fixed; the root link is the world (`world`), or the world body's only
+    /// child when that body has no joint and sits at the world origin.
+    ///
+    /// Joint coordinates are MuJoCo's `qpos`: a hinge or slide measures from
+    /// its `ref`; a hinge is [`JointKind::Revolute`] when limited
+    /// (`limited`, or a `range` under `autolimits`), else
+    /// [`JointKind::Continuous`]; a ball joint is [`JointKind::Spherical`]
+    /// (`q = [x y z w]`, MuJoCo's `[w x y z]` reordered). A body with several
+    /// joints, or a joint away from the body origin, gets massless links
+    /// named `BODY:JOINT` between them. Bodies without `<inertial>` take
+    /// their mass from their geoms as MuJoCo's compiler does: solid
+    /// primitives (with `fromto`), and STL or OBJ meshes as MuJoCo's default
+    /// `legacy` mesh inertia; a mesh file that cannot be read is then an
+    /// error naming the body. A linear `<equality><joint>` makes `joint1` a
+    /// mimic of `joint2`. Tendons, actuators, sensors, contacts, keyframes
+    /// and the other equality constraints are not part of the rigid-body
+    /// model: each kind is one warning ([`Model::warnings`]).
+    ///
+    /// ```
+    /// use symdyn_model::{JointKind, Model};
+    /// let xml = r#"<mujoco model="pendulum">
+    ///   <worldbody>
+    ///     <body name="arm" pos="0 0 1">
+    ///       <joint name="hinge" axis="0 1 0" range="-90 90"/>
+    ///       <geom type="capsule" fromto="0 0 0 0 0 -0.5" size="0.02"/>
+    ///     </body>
+    ///   </worldbody>
+    ///   <actuator><motor joint="hinge"/></actuator>
+    /// </mujoco>"#;
+    /// let model = Model::from_mjcf_str(xml, "pendulum.xml")?;
+    /// assert_eq!(model.nv(), 1);
+    /// let hinge = &model.joints[0];
+    /// assert_eq!(hinge.kind, JointKind::Revolute); // limited by its range (degrees by default)
+    /// assert!((hinge.upper - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    /// assert!(hinge.inertia.mass > 0.0); // from the capsule, density 1000
+    /// assert_eq!(model.warnings().len(), 1); // the actuator, ignored
+    /// # Ok::<(), symdyn_model::ModelError>(())
+    /// ```
+    pub fn from_mjcf_str(text: &str, source: &str) -> Result<Self, ModelError> {
+        Self::from_mjcf_str_with_base(text, source, Base::Fixed)
+    }
+
+    /// [`Model::from_mjcf_str`] with the given base.
+    pub fn from_mjcf_str_with_base(
+        text: &str,
+        source: &str,
+        base: Base,
+    ) -> Result<Self, ModelError> {
+        crate::mjcf::build_model(text, source, &dir_of(Path::new(source)), base)
     }
 
     /// The base: floating when joint 0 is a free-flyer.
@@ -364,5 +465,25 @@ impl Model {
             .enumerate()
             .map(|(i, j)| (j.name.as_str(), i))
             .collect()
+    }
+}
+
+/// The text of a robot file, or an error naming it.
+fn read(path: &Path, source: &str) -> Result<String, ModelError> {
+    std::fs::read_to_string(path).map_err(|e| {
+        ModelError::new(
+            source,
+            "file",
+            ModelErrorKind::Io,
+            format!("cannot read: {e}"),
+        )
+    })
+}
+
+/// The directory a file's relative references start from.
+fn dir_of(path: &Path) -> std::path::PathBuf {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
     }
 }
