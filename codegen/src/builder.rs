@@ -74,7 +74,8 @@ pub struct Builder {
 }
 
 impl Builder {
-    /// Generation from the URDF file at `urdf`.
+    /// Generation from the robot file at `urdf`: URDF, or MJCF (recognised by
+    /// its `<mujoco>` root, whose free joint makes the base floating).
     pub fn new(urdf: impl AsRef<Path>) -> Self {
         Self {
             urdf: urdf.as_ref().to_path_buf(),
@@ -146,7 +147,7 @@ impl Builder {
             .check()
             .map_err(|e| BuildError::InvalidSetting(e.setting, e.problem))?;
         let model =
-            Model::from_urdf_file_with_base(&self.urdf, self.base).map_err(GenerateError::from)?;
+            Model::from_file_with_base(&self.urdf, self.base).map_err(GenerateError::from)?;
         model.warnings().iter().for_each(warn);
         Ok(generate(&model, &self.options)?)
     }

@@ -79,7 +79,8 @@ impl From<CoriolisArg> for symdyn::codegen::CoriolisForm {
 /// An error for the user: printed as `error: …`, exit status 1.
 pub type CliError = Box<dyn std::error::Error>;
 
-/// Loads the bundled robot `name` or the URDF at `path`, printing what the
+/// Loads the bundled robot `name` or the robot file at `path` (URDF or MJCF,
+/// told apart by the root element), printing what the
 /// loader tolerated as `warning: FILE: ELEMENT: PROBLEM` lines on stderr.
 pub fn load_model(robot: Option<&str>, path: Option<&std::path::Path>) -> Result<Model, CliError> {
     load_model_strict(robot, path, false)
@@ -129,9 +130,9 @@ fn read_model(
                 robot.urdf, robot.file, base,
             )?)
         }
-        (None, Some(p)) => Ok(Model::from_urdf_file_with_base(p, base)?),
-        (None, None) => Err("name a robot: --robot NAME or a URDF file".into()),
-        (Some(_), Some(_)) => Err("give either --robot or a URDF file, not both".into()),
+        (None, Some(p)) => Ok(Model::from_file_with_base(p, base)?),
+        (None, None) => Err("name a robot: --robot NAME or a robot file (URDF or MJCF)".into()),
+        (Some(_), Some(_)) => Err("give either --robot or a robot file, not both".into()),
     }
 }
 

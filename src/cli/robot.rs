@@ -90,7 +90,7 @@ pub const PANDA_READY: [f64; 7] = [
 /// is an error naming the candidates, as in every command.
 pub fn select(robot: &str, urdf: Option<&Path>, tip: Option<&str>) -> Result<Selected, CliError> {
     let (model, generated_tip) = match urdf {
-        Some(path) => (Model::from_urdf_file(path)?, None),
+        Some(path) => (Model::from_file(path)?, None),
         None => {
             let model = load_model(Some(robot), None)?;
             let generated = match robot {

@@ -63,7 +63,7 @@ pub(super) struct Scan {
     pub ignored: Vec<(&'static str, At)>,
     /// The `<mesh inertia>` values other than `legacy` given, with where.
     pub mesh_inertia: Vec<(String, At)>,
-    /// Every `class`/`childclass` used: tag, class, where.
+    /// Every `class`/`childclass` used: the element as messages name it, the class, where.
     pub class_refs: Vec<(String, String, At)>,
     /// Every `<default class>` defined.
     pub classes: HashSet<String>,
@@ -186,7 +186,7 @@ pub(super) fn scan(text: &str, source: &str, dir: &Path) -> Result<Scan, Found> 
     };
     w.document(text, source, dir, true)?;
     // Every class named exists (MuJoCo refuses an unknown one; mjcf-rs drops it).
-    for (tag, class, at) in std::mem::take(&mut w.scan.class_refs) {
+    for (label, class, at) in std::mem::take(&mut w.scan.class_refs) {
         if class != "main" && !w.scan.classes.contains(&class) {
             let mut known: Vec<&str> = w.scan.classes.iter().map(String::as_str).collect();
             known.sort_unstable();
@@ -196,7 +196,7 @@ pub(super) fn scan(text: &str, source: &str, dir: &Path) -> Result<Scan, Found> 
                 format!("defined classes: {}", crate::builder::name_list(known))
             };
             return Err(Found {
-                element: element(&tag, None, at.line),
+                element: label,
                 file: at.file,
                 kind: K::Parse,
                 problem: format!(
@@ -267,9 +267,18 @@ impl Walker {
             line,
         };
         let name = node.attribute("name");
+        let label = match (tag, node.parent_element().and_then(|p| p.attribute("name"))) {
+            ("inertial", Some(body)) => {
+                format!(
+                    "<inertial> of body \"{}\" (line {line})",
+                    body.escape_debug()
+                )
+            }
+            _ => element(tag, name, line),
+        };
         let fail = |kind, problem: String| Found {
             file: source.to_string(),
-            element: element(tag, name, line),
+            element: label.clone(),
             kind,
             problem,
         };
@@ -299,7 +308,7 @@ impl Walker {
             } else {
                 self.scan
                     .class_refs
-                    .push((tag.to_string(), class.to_string(), at.clone()));
+                    .push((label.clone(), class.to_string(), at.clone()));
             }
         }
         if let (Some(class), true) = (
@@ -308,7 +317,7 @@ impl Walker {
         ) {
             self.scan
                 .class_refs
-                .push((tag.to_string(), class.to_string(), at.clone()));
+                .push((label.clone(), class.to_string(), at.clone()));
         }
 
         match tag {

@@ -29,7 +29,7 @@ pub(super) fn write<const N: usize>(
     // The model the rows were simulated with (loading it again takes a
     // millisecond; the bundled robots' generated code has no model).
     let model: Model = match &a.urdf {
-        Some(path) => Model::from_urdf_file(path)?,
+        Some(path) => Model::from_file(path)?,
         None => load_model(Some(&a.robot), None)?,
     };
     let tip = model.tip(a.tip.as_deref())?;

@@ -1,0 +1,9 @@
+<mujoco model="arm">
+  <include file="parts/no_such_file.xml"/>
+  <worldbody>
+    <body name="link">
+      <joint name="j" axis="0 0 1"/>
+      <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
+    </body>
+  </worldbody>
+</mujoco>
