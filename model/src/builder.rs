@@ -125,6 +125,9 @@ pub struct JointSpec {
     pub limits: Limits,
     /// The joint follows another instead of having coordinates of its own.
     pub mimic: Option<MimicSpec>,
+    /// Armature ([`Joint::armature`]), ≥ 0 and finite; 0 for none. On a fixed
+    /// joint it moves nothing: warned about and dropped.
+    pub armature: f64,
 }
 
 impl JointSpec {
@@ -136,6 +139,7 @@ impl JointSpec {
             axis: Some(axis),
             limits: Limits::default(),
             mimic: None,
+            armature: 0.0,
         }
     }
 
@@ -148,6 +152,7 @@ impl JointSpec {
             axis: None,
             limits: Limits::default(),
             mimic: None,
+            armature: 0.0,
         }
     }
 }
@@ -245,6 +250,12 @@ pub enum Problem {
     },
     /// More than one link has no parent joint: the root links.
     SeveralRoots(Vec<String>),
+    /// A joint's armature is NaN or infinite.
+    ArmatureNotFinite,
+    /// A negative armature.
+    NegativeArmature(f64),
+    /// A fixed joint has an armature (a warning; dropped).
+    ArmatureOnFixed(f64),
 }
 
 impl fmt::Display for Problem {
@@ -293,6 +304,13 @@ impl fmt::Display for Problem {
                 roots.len(),
                 name_list(roots.iter().map(String::as_str))
             ),
+            P::ArmatureNotFinite => f.write_str("its armature is not finite"),
+            P::NegativeArmature(a) => {
+                write!(f, "its armature is {a}; armature cannot be negative")
+            }
+            P::ArmatureOnFixed(a) => {
+                write!(f, "is fixed, so its armature {a} moves nothing; ignored")
+            }
         }
     }
 }
@@ -492,7 +510,7 @@ impl<'w> ModelBuilder<'w> {
         &mut self,
         parent: Option<Parent<'_>>,
         placement: RigidTransform,
-        joint: JointSpec,
+        mut joint: JointSpec,
         child: Parent<'_>,
     ) -> Result<(), ModelError> {
         let el = Element::Joint(&joint.name);
@@ -527,6 +545,20 @@ impl<'w> ModelBuilder<'w> {
                 return Err(self.bad(el, K::NonFinite, Problem::MimicNotFinite));
             }
             _ => {}
+        }
+        if !joint.armature.is_finite() {
+            return Err(self.bad(el, K::NonFinite, Problem::ArmatureNotFinite));
+        }
+        if joint.armature < 0.0 {
+            let problem = Problem::NegativeArmature(joint.armature);
+            return Err(self.bad(el, K::Armature, problem));
+        }
+        if joint.kind.is_none() && joint.armature != 0.0 {
+            let problem = self
+                .wording
+                .problem(&Problem::ArmatureOnFixed(joint.armature));
+            self.warn(el, K::Armature, problem);
+            joint.armature = 0.0;
         }
         if !is_finite(&placement) {
             return Err(self.bad(el, K::NonFinite, Problem::PlacementNotFinite));
@@ -646,6 +678,7 @@ impl<'w> ModelBuilder<'w> {
                     child_link: self.links[root].name.clone(),
                     inertia: Inertia::zero(),
                     mimic: None,
+                    armature: 0.0,
                 });
                 Some(0)
             }
@@ -774,6 +807,7 @@ impl<'w> ModelBuilder<'w> {
             child_link: self.links[j.child].name.clone(),
             inertia: Inertia::zero(),
             mimic: None,
+            armature: spec.armature,
         })
     }
 
@@ -1155,5 +1189,66 @@ mod tests {
         assert_eq!((model.nq(), model.nv()), (17, 14));
         assert_eq!(model.joints[2].axis, Vector3::zeros());
         assert_eq!(model.joints[0].name, FREE_FLYER_NAME);
+    }
+
+    /// Armature is carried to the model's joint; a negative or non-finite one
+    /// is refused naming the joint; on a fixed joint it is warned about and
+    /// dropped.
+    #[test]
+    fn armature_is_carried_checked_and_dropped_on_fixed() {
+        let body = |b: &mut ModelBuilder<'_>, joint: JointSpec, link: &str| {
+            b.add_body(
+                Some("base".into()),
+                RigidTransform::identity(),
+                joint,
+                link,
+                Inertia {
+                    mass: 1.0,
+                    ..Inertia::zero()
+                },
+            )
+        };
+        let mut b = ModelBuilder::new("arm");
+        b.add_link("base", Inertia::zero()).unwrap();
+        let elbow = JointSpec {
+            armature: 0.25,
+            ..JointSpec::new("elbow", JointKind::Revolute, Vector3::z())
+        };
+        body(&mut b, elbow, "fore").unwrap();
+        let bolt = JointSpec {
+            armature: 0.5,
+            ..JointSpec::fixed("bolt")
+        };
+        body(&mut b, bolt, "tool").unwrap();
+        let model = b.finish(Base::Floating).unwrap();
+        assert_eq!(model.joints[0].armature, 0.0, "the free-flyer has none");
+        assert_eq!(model.joints[1].armature, 0.25);
+        assert_eq!(model.warnings().len(), 1);
+        let w = &model.warnings()[0];
+        assert_eq!(w.kind, K::Armature);
+        assert_eq!(
+            w.to_string(),
+            "arm: joint \"bolt\": is fixed, so its armature 0.5 moves nothing; ignored"
+        );
+
+        for (value, kind, words) in [
+            (
+                -0.1,
+                K::Armature,
+                "its armature is -0.1; armature cannot be negative",
+            ),
+            (f64::NAN, K::NonFinite, "its armature is not finite"),
+            (f64::INFINITY, K::NonFinite, "its armature is not finite"),
+        ] {
+            let mut b = ModelBuilder::new("arm");
+            b.add_link("base", Inertia::zero()).unwrap();
+            let elbow = JointSpec {
+                armature: value,
+                ..JointSpec::new("elbow", JointKind::Revolute, Vector3::z())
+            };
+            let err = body(&mut b, elbow, "fore").unwrap_err();
+            assert_eq!(err.kind, kind, "{err}");
+            assert_eq!(err.to_string(), format!("arm: joint \"elbow\": {words}"));
+        }
     }
 }

@@ -34,6 +34,12 @@ pub enum ModelErrorKind {
     ZeroAxis,
     /// Negative mass, or an inertia that no rigid body can have.
     InvalidInertia,
+    /// A negative joint armature (an error), or an armature on a fixed joint
+    /// (a warning: it is dropped).
+    Armature,
+    /// A program named a joint the model has no moving joint of (fixed
+    /// joints are merged away), or one that cannot take the setting.
+    UnknownJoint,
     /// Lower limit above upper limit, or a negative velocity/effort/acceleration limit.
     InvalidLimits,
     /// The named tip is not a link, or is fixed to the root (no joint moves it).

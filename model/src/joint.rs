@@ -19,7 +19,9 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::error::{ModelError, ModelErrorKind};
 use crate::inertia::Inertia;
+use crate::model::Model;
 use crate::spatial::Motion;
 use crate::transform::RigidTransform;
 
@@ -148,6 +150,14 @@ pub struct Joint {
     pub inertia: Inertia,
     /// `Some` for a mimic joint, which then has no coordinates of its own.
     pub mimic: Option<Mimic>,
+    /// Armature, kg·m² (rotational) or kg (prismatic), ≥ 0: an inertia added
+    /// to the mass matrix's diagonal entry of each of the joint's degrees of
+    /// freedom (MuJoCo's `armature`, a motor's rotor inertia reflected through
+    /// its gearbox, `J_rotor · gear_ratio²`). It enters `M`, inverse dynamics
+    /// (`τ += armature · q̈`), forward dynamics and the kinetic energy and
+    /// momentum, not gravity or the bias forces. A mimic joint's armature acts
+    /// on its source as `multiplier² · armature`. 0 for the free-flyer.
+    pub armature: f64,
 }
 
 impl Joint {
@@ -283,6 +293,106 @@ impl Joint {
     }
 }
 
+impl Model {
+    /// Sets the armature of the moving joint called `joint` ([`Joint::armature`],
+    /// kg·m² for a rotational joint, kg for a prismatic one): a reflected rotor
+    /// inertia added to `M`'s diagonal entry of each of its degrees of freedom.
+    /// A mimic joint's armature acts on its source as `multiplier² · value`.
+    ///
+    /// # Errors
+    /// [`ModelErrorKind::UnknownJoint`] when no moving joint has that name
+    /// (fixed joints are merged away; the message names the nearest moving
+    /// joint) or it is the free-flyer, which has no armature;
+    /// [`ModelErrorKind::NonFinite`] or [`ModelErrorKind::Armature`] for a
+    /// value that is not finite or negative.
+    pub fn set_armature(&mut self, joint: &str, value: f64) -> Result<(), ModelError> {
+        let element = format!("joint \"{}\"", joint.escape_debug());
+        let err = |kind, problem: String| ModelError::new(&self.source, &element, kind, problem);
+        let Some(i) = self.joints.iter().position(|j| j.name == joint) else {
+            let names: Vec<&str> = self
+                .joints
+                .iter()
+                .filter(|j| j.kind != JointKind::FreeFlyer)
+                .map(|j| j.name.as_str())
+                .collect();
+            let problem = match nearest(joint, &names) {
+                Some(near) => format!(
+                    "no such moving joint; the nearest is \"{}\" (moving joints: {})",
+                    near.escape_debug(),
+                    crate::builder::name_list(names.iter().copied())
+                ),
+                None => "no such moving joint; the model has none".to_string(),
+            };
+            return Err(err(ModelErrorKind::UnknownJoint, problem));
+        };
+        if self.joints[i].kind == JointKind::FreeFlyer {
+            let problem = "is the free-flyer of the floating base, which has no armature".into();
+            return Err(err(ModelErrorKind::UnknownJoint, problem));
+        }
+        if !value.is_finite() {
+            return Err(err(
+                ModelErrorKind::NonFinite,
+                "its armature is not finite".into(),
+            ));
+        }
+        if value < 0.0 {
+            let problem = format!("its armature is {value}; armature cannot be negative");
+            return Err(err(ModelErrorKind::Armature, problem));
+        }
+        self.joints[i].armature = value;
+        Ok(())
+    }
+
+    /// What the armature adds to `M`'s diagonal, one entry per velocity
+    /// coordinate: each joint's armature on its own coordinates, and a mimic
+    /// joint's `multiplier² · armature` on its source's (`M_r = Sᵀ M S`).
+    pub fn armature_diagonal(&self) -> Vec<f64> {
+        let mut d = vec![0.0; self.nv()];
+        for j in &self.joints {
+            match &j.mimic {
+                Some(m) => d[m.idx_v] += m.multiplier * m.multiplier * j.armature,
+                None => {
+                    for k in j.v_range() {
+                        d[k] += j.armature;
+                    }
+                }
+            }
+        }
+        d
+    }
+
+    /// True when some joint has an armature.
+    pub fn has_armature(&self) -> bool {
+        self.joints.iter().any(|j| j.armature != 0.0)
+    }
+}
+
+/// The name in `names` nearest to `name` by edit distance (case-insensitive;
+/// the first of equals), `None` when `names` is empty.
+pub(crate) fn nearest<'a>(name: &str, names: &[&'a str]) -> Option<&'a str> {
+    let lower = name.to_lowercase();
+    names
+        .iter()
+        .copied()
+        .min_by_key(|n| edit_distance(&lower, &n.to_lowercase()))
+}
+
+/// Levenshtein distance over characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let up = row[j + 1];
+            row[j + 1] = (diag + usize::from(ca != cb)).min(up + 1).min(row[j] + 1);
+            diag = up;
+        }
+    }
+    row[b.len()]
+}
+
 /// The rotation matrix of the quaternion `[qx, qy, qz, qw]` by the unit
 /// formula (`R = 1 + 2w[u]× + 2[u]×²`, written out as Eigen's
 /// `toRotationMatrix`), without normalising: the input is taken as given, as
@@ -314,4 +424,83 @@ pub fn axis_angle(axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     let aat = axis * axis.transpose();
     aat + (Matrix3::identity() - aat) * c + axis.cross_matrix() * s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Base, JointSpec, ModelBuilder};
+
+    fn two_joints(base: Base) -> Model {
+        let mut b = ModelBuilder::new("arm");
+        b.add_link("base", Inertia::zero()).unwrap();
+        let one = Inertia {
+            mass: 1.0,
+            ..Inertia::zero()
+        };
+        let t = RigidTransform::identity();
+        let shoulder = JointSpec::new("shoulder", JointKind::Revolute, Vector3::z());
+        b.add_body(Some("base".into()), t, shoulder, "upper", one)
+            .unwrap();
+        let elbow = JointSpec {
+            mimic: Some(crate::builder::MimicSpec {
+                joint: "shoulder".into(),
+                multiplier: -3.0,
+                offset: 0.1,
+            }),
+            ..JointSpec::new("elbow", JointKind::Revolute, Vector3::z())
+        };
+        b.add_body(Some("upper".into()), t, elbow, "fore", one)
+            .unwrap();
+        b.finish(base).unwrap()
+    }
+
+    #[test]
+    fn set_armature_checks_and_reflects_mimics() {
+        let mut model = two_joints(Base::Fixed);
+        assert!(!model.has_armature());
+        model.set_armature("shoulder", 0.5).unwrap();
+        model.set_armature("elbow", 0.25).unwrap();
+        assert_eq!(model.joints[0].armature, 0.5);
+        // The mimic's armature lands on its source, times multiplier².
+        assert_eq!(model.armature_diagonal(), vec![0.5 + 9.0 * 0.25]);
+
+        let err = model.set_armature("elbw", 1.0).unwrap_err();
+        assert_eq!(err.kind, ModelErrorKind::UnknownJoint);
+        assert_eq!(
+            err.to_string(),
+            "arm: joint \"elbw\": no such moving joint; the nearest is \"elbow\" (moving joints: \"shoulder\", \"elbow\")"
+        );
+        let err = model.set_armature("shoulder", -1.0).unwrap_err();
+        assert_eq!(err.kind, ModelErrorKind::Armature);
+        assert_eq!(
+            err.to_string(),
+            "arm: joint \"shoulder\": its armature is -1; armature cannot be negative"
+        );
+        let err = model.set_armature("shoulder", f64::NAN).unwrap_err();
+        assert_eq!(err.kind, ModelErrorKind::NonFinite);
+        assert_eq!(
+            model.joints[0].armature, 0.5,
+            "a refused value changes nothing"
+        );
+
+        let mut floating = two_joints(Base::Floating);
+        let err = floating.set_armature("root_joint", 1.0).unwrap_err();
+        assert!(err.to_string().contains("free-flyer"), "{err}");
+        floating.set_armature("shoulder", 2.0).unwrap();
+        assert_eq!(
+            floating.armature_diagonal(),
+            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0]
+        );
+    }
+
+    #[test]
+    fn nearest_names() {
+        assert_eq!(
+            nearest("Elbo", &["shoulder", "elbow", "wrist"]),
+            Some("elbow")
+        );
+        assert_eq!(nearest("x", &[]), None);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+    }
 }

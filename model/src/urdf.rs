@@ -764,6 +764,7 @@ pub(crate) fn build_model_with(text: &str, source: &str, base: Base) -> Result<M
                 multiplier: m.multiplier.unwrap_or(1.0),
                 offset: m.offset.unwrap_or(0.0),
             }),
+            armature: 0.0,
         };
         let origin = RigidTransform::from_rpy_xyz(j.origin.rpy.0, j.origin.xyz.0);
         builder.add_joint(parent, origin, spec, child)?;
@@ -818,6 +819,10 @@ impl Wording for Lines {
                 roots.len(),
                 name_list(roots.iter().map(String::as_str))
             ),
+            // URDF has no armature: what a program set, in neutral words.
+            p @ (P::ArmatureNotFinite | P::NegativeArmature(_) | P::ArmatureOnFixed(_)) => {
+                p.to_string()
+            }
         }
     }
 }
