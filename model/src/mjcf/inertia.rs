@@ -110,7 +110,7 @@ pub(super) fn mesh_props(mesh: &TriMesh, scale: [f64; 3]) -> Result<MeshProps, S
         area += ar;
         centre += ar * (a + b + c) / 3.0;
     }
-    if !(area > 0.0) {
+    if area.is_nan() || area <= 0.0 {
         return Err("has faces of zero area only".into());
     }
     centre /= area;
@@ -118,7 +118,7 @@ pub(super) fn mesh_props(mesh: &TriMesh, scale: [f64; 3]) -> Result<MeshProps, S
     // centroid, then volume and inertia from tetrahedra on that centre.
     let com = centre + tetrahedra(&mesh.triangles, &v, centre).1;
     let (vol, _, second) = tetrahedra(&mesh.triangles, &v, com);
-    if !(vol > 1e-300) {
+    if vol.is_nan() || vol <= 1e-300 {
         return Err("encloses no volume".into());
     }
     let inertia = Matrix3::identity() * second.trace() - second;

@@ -379,17 +379,16 @@ impl Walker {
                 }
             }
             t if IGNORED.contains(&t)
-                && node.parent_element().map(|p| p.tag_name().name()) == Some("mujoco") =>
+                && node.parent_element().map(|p| p.tag_name().name()) == Some("mujoco")
+                && node.children().any(|c| c.is_element()) =>
             {
-                if node.children().any(|c| c.is_element()) {
-                    let t = IGNORED
-                        .iter()
-                        .find(|i| **i == t)
-                        .copied()
-                        .unwrap_or("section");
-                    if !self.scan.ignored.iter().any(|(k, _)| *k == t) {
-                        self.scan.ignored.push((t, at.clone()));
-                    }
+                let t = IGNORED
+                    .iter()
+                    .find(|i| **i == t)
+                    .copied()
+                    .unwrap_or("section");
+                if !self.scan.ignored.iter().any(|(k, _)| *k == t) {
+                    self.scan.ignored.push((t, at.clone()));
                 }
             }
             _ => {}
