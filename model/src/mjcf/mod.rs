@@ -554,6 +554,8 @@ impl Reader<'_> {
                 limits
             };
             spec.mimic = mimics.get(jname).cloned();
+            // Reflected rotor inertia, which MuJoCo adds to M's diagonal.
+            spec.armature = j.armature;
             let placement = offset.compose(&translation(pos)).compose(&back);
             let last = k + 1 == n;
             if last && pos == Vector3::zeros() {
