@@ -5,6 +5,11 @@
 //! `M_ij = S_jᵀ X F`. With mimic joints the entries are those of the reduced
 //! coordinates, `M_r = Sᵀ M S`: each body pair adds `a_i a_j M_ij` to the
 //! entry of the coordinates driving it.
+//!
+//! Each joint's armature ([`symdyn_model::Joint::armature`]) is added to the
+//! diagonal entry of each coordinate driving it (times `multiplier²` for a
+//! mimic joint); none at all is added where it is zero, so a model without
+//! armature gives the same expressions as before it existed.
 
 use symdyn_model::Model;
 
@@ -83,6 +88,27 @@ pub fn crba<S: Scalar, A: Arena>(
                     add(m, vi, vj, k, e);
                 }
             }
+        }
+    }
+    add_armature(model, |k, a| {
+        m[k * nv + k] = m[k * nv + k] + S::constant(a);
+    });
+}
+
+/// Calls `add(k, a)` for every velocity coordinate `k` a joint's nonzero
+/// armature acts on, with what it adds to `M_kk`: the armature on a joint's
+/// own coordinates, `multiplier² · armature` on a mimic joint's source
+/// (`M_r = Sᵀ M S` with `M` the full coordinates' diagonal armature). The
+/// free-flyer has none.
+pub fn add_armature(model: &Model, mut add: impl FnMut(usize, f64)) {
+    for joint in &model.joints {
+        if joint.armature == 0.0 {
+            continue;
+        }
+        let view = JointView::new(joint);
+        for c in 0..view.columns() {
+            let (k, a) = view.driver(c);
+            add(k, a * a * joint.armature);
         }
     }
 }

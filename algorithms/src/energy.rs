@@ -8,11 +8,14 @@ use crate::scalar::Scalar;
 use crate::spatial::{Inertia, Motion};
 use crate::workspace::Arena;
 
-/// `T = ½ Σ_b v_b · (I_b v_b)` from the bodies' velocities (body coordinates,
-/// [`crate::rnea::velocities`]).
+/// `T = ½ Σ_b v_b · (I_b v_b) + ½ Σ_k a_k q̇_k²` from the bodies' velocities
+/// (body coordinates, [`crate::rnea::velocities`]) and, for the joints'
+/// armature `a` ([`crate::crba::add_armature`]; the term is absent without
+/// any), the joint velocities `qd`: `½ q̇ᵀ M q̇` with `M` from [`crate::crba`].
 pub fn kinetic_energy<S: Scalar, A: Arena>(
     model: &Model,
     v: &[Motion<S>],
+    qd: &[S],
     mut inertia: impl FnMut(usize) -> Inertia<S>,
 ) -> S {
     // Every body's term first, then their sum (the order of the emitted statements).
@@ -23,7 +26,12 @@ pub fn kinetic_energy<S: Scalar, A: Arena>(
         let momentum = inertia(i).mul_motion(vi);
         *t = vi.dot(&momentum);
     }
-    let sum = terms.iter().fold(S::zero(), |acc, &t| acc + t);
+    let mut sum = terms.iter().fold(S::zero(), |acc, &t| acc + t);
+    crate::crba::add_armature(model, |k, a| {
+        let aqd = S::constant(a) * qd[k];
+        let t = aqd * qd[k];
+        sum = sum + t;
+    });
     S::constant(0.5) * sum
 }
 

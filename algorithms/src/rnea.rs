@@ -6,6 +6,12 @@
 //! gravity entering as the base acceleration `−g`, and a backward pass
 //! (`τ_i = Sᵀ f_i`, `f_λ += X f_i`). With a symbolic scalar, zero `q̇`/`q̈`
 //! fold away and leave gravity alone.
+//!
+//! The joints' armature adds `armature · q̈` to the coordinate it drives (for
+//! a mimic joint `multiplier² · armature · q̈_source`) in [`rnea`], and
+//! `armature · q̇` in [`generalized_momentum`], so that `τ = M q̈ + b` and
+//! `p = M q̇` hold with `M` from [`crate::crba`]. Gravity and bias forces
+//! (`q̈ = 0`) do not change.
 
 use nalgebra::Vector3;
 use symdyn_model::Model;
@@ -56,7 +62,8 @@ pub fn velocities<S: Scalar, A: Arena>(
 
 /// `τ = ID(q, q̇, q̈)` under `gravity` (base coordinates) into `tau`, given
 /// the parent → body transforms `local` at `q` and each body's inertia;
-/// zero `q̇`/`q̈` give gravity or bias forces.
+/// zero `q̇`/`q̈` give gravity or bias forces. The joints' armature adds
+/// `armature · q̈`.
 pub fn rnea<S: Scalar, A: Arena>(
     model: &Model,
     local: &[Transform<S>],
@@ -95,11 +102,22 @@ pub fn rnea<S: Scalar, A: Arena>(
         }
     }
     backward_pass(model, local, f.as_mut(), tau);
+    add_armature_times(model, qdd, tau);
+}
+
+/// `out_k += a_k x_k` for the diagonal `a` the armature adds to `M`
+/// ([`crate::crba::add_armature`]); nothing at all without armature.
+pub fn add_armature_times<S: Scalar>(model: &Model, x: &[S], out: &mut [S]) {
+    crate::crba::add_armature(model, |k, a| {
+        let ax = S::constant(a) * x[k];
+        out[k] = out[k] + ax;
+    });
 }
 
 /// Generalised momentum `p = M(q) q̇` in O(n) into `p`: each body's spatial
 /// momentum `I v`, accumulated from the leaves like the forces of the
-/// backward pass and projected on the motion subspaces.
+/// backward pass and projected on the motion subspaces, plus the armature's
+/// `armature · q̇`.
 pub fn generalized_momentum<S: Scalar, A: Arena>(
     model: &Model,
     local: &[Transform<S>],
@@ -115,6 +133,7 @@ pub fn generalized_momentum<S: Scalar, A: Arena>(
         *h = inertia(i).mul_motion(vi);
     }
     backward_pass(model, local, momentum, p);
+    add_armature_times(model, qd, p);
 }
 
 /// The backward pass: from the leaves, each joint projects the force of its

@@ -27,7 +27,9 @@
 //!   `∂τ_i/∂q̇_j = 2 ρ_i · dV_j + β_i · S_j`;
 //! - joints on different branches: zero.
 //!
-//! `∂τ/∂q̈` is the mass matrix, `M_ij = S_i · ρ_j`, a by-product.
+//! `∂τ/∂q̈` is the mass matrix, `M_ij = S_i · ρ_j`, a by-product. The
+//! joints' armature adds `a q̈` to `τ` and `diag(a)` to `M`, nothing to the
+//! derivatives by `q` and `q̇`.
 //!
 //! A joint with several columns (the free-flyer: its unit twists, `∂/∂q` in
 //! the tangent space of `integrate`) adds two terms. Moving its coordinate
@@ -460,5 +462,14 @@ pub fn rnea_derivatives<'m, S: Scalar, A: Arena>(
                 up = parent(r);
             }
         }
+    }
+    // The armature: `τ += a q̈` and `M += diag(a)`; it depends on neither q nor q̇.
+    if let Some(tau) = tau {
+        crate::rnea::add_armature_times(model, qdd, tau);
+    }
+    if let Some(m) = mass_matrix {
+        crate::crba::add_armature(model, |k, a| {
+            m[k * nv + k] = m[k * nv + k] + S::constant(a);
+        });
     }
 }

@@ -7,15 +7,18 @@ use symdyn_algorithms::{Heap, Transform, energy as generic};
 use crate::expr::Id;
 use crate::kinematics::SymModel;
 use crate::rnea::velocities;
-use crate::scalar::Sym;
+use crate::scalar::{Sym, syms};
 
-/// `T = ½ Σ_b v_b · (I_b v_b)`: O(n), not via M.
+/// `T = ½ Σ_b v_b · (I_b v_b) + ½ Σ_k a_k q̇_k²` (the joints' armature): O(n), not via M.
 pub fn kinetic_energy(sm: &mut SymModel) -> Id {
     let qd = sm.qd.clone();
     let v = velocities(sm, &qd);
     let (model, params) = (sm.model, sm.params);
+    let qd = syms(&qd);
     sm.g.scope(|| {
-        generic::kinetic_energy::<Sym, Heap>(model, &v, |i| SymModel::inertia_sym(model, params, i))
+        generic::kinetic_energy::<Sym, Heap>(model, &v, &qd, |i| {
+            SymModel::inertia_sym(model, params, i)
+        })
     })
     .0
 }

@@ -205,7 +205,8 @@ pub fn forward_dynamics<const NQ: usize, const NV: usize>(
     crate::forward_dynamics::solve_definite(&m, &rhs)
 }
 
-/// Kinetic energy `½ Σ_b v_bᵀ I_b v_b` from the bodies' velocities (equals `½ vᵀ M v`).
+/// Kinetic energy `½ Σ_b v_bᵀ I_b v_b` from the bodies' velocities, plus the
+/// joints' armature `½ Σ_k a_k v_k²` (equals `½ vᵀ M v`).
 pub fn kinetic_energy<const NQ: usize, const NV: usize>(
     model: &Model,
     q: &SVector<f64, NQ>,
@@ -213,7 +214,9 @@ pub fn kinetic_energy<const NQ: usize, const NV: usize>(
 ) -> f64 {
     let x = placements::<NQ, NV>(model, q);
     let vel = generic_rnea::velocities::<f64, Stack<NV>>(model, &x.local, v.as_slice());
-    generic_energy::kinetic_energy::<f64, Stack<NV>>(model, &vel.v, |i| inertia(model, i))
+    generic_energy::kinetic_energy::<f64, Stack<NV>>(model, &vel.v, v.as_slice(), |i| {
+        inertia(model, i)
+    })
 }
 
 /// Potential energy `−Σ_b m_b gᵀ c_b`, `c_b` in the world frame.
