@@ -630,7 +630,6 @@ fn free_joint_velocity_map_derivative_matches_central_differences() {
 
 /// The armature the reader puts in the model is MuJoCo's, dof by dof.
 #[test]
-#[ignore = "the MJCF reader does not read joint armature into the model yet"]
 fn armature_is_mujocos() {
     for (robot, file) in [
         ("universal_robots_ur5e", "ur5e.xml"),
