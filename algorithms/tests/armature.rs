@@ -78,7 +78,10 @@ fn with_armature(model: &Model, r: &mut impl Rng) -> Model {
 fn close(a: &DMatrix<f64>, b: &DMatrix<f64>, what: &str) {
     let scale = a.amax().max(b.amax()).max(1.0);
     let err = (a - b).amax();
-    assert!(err <= 1e-12 * scale, "{what}: error {err:e} (scale {scale:e})\n{a}\n{b}");
+    assert!(
+        err <= 1e-12 * scale,
+        "{what}: error {err:e} (scale {scale:e})\n{a}\n{b}"
+    );
 }
 
 fn close_v(a: &DVector<f64>, b: &DVector<f64>, what: &str) {
@@ -106,7 +109,10 @@ fn models() -> Vec<(String, Model)> {
             random_floating_model(&mut r, &spec),
         ));
     }
-    let gripper = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/gripper_arm.urdf");
+    let gripper = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/data/gripper_arm.urdf"
+    );
     let m = Model::from_urdf_file(gripper).unwrap();
     assert!(m.mimic_joints().count() >= 2);
     out.push(("gripper (mimic)".into(), m));
@@ -144,7 +150,11 @@ fn armature_adds_its_diagonal_to_m_and_a_qdd_to_id() {
             let zero = vec![0.0; nv];
 
             let (m0, m) = (mass(&plain, &q), mass(&model, &q));
-            close(&m, &(&m0 + DMatrix::from_diagonal(&a)), &format!("{label}: M"));
+            close(
+                &m,
+                &(&m0 + DMatrix::from_diagonal(&a)),
+                &format!("{label}: M"),
+            );
 
             let (t0, t) = (id(&plain, &q, &v, &acc), id(&model, &q, &v, &acc));
             let aqdd = a.component_mul(&DVector::from_column_slice(&acc));
@@ -186,7 +196,10 @@ fn armature_adds_its_diagonal_to_m_and_a_qdd_to_id() {
             let cond = m.clone().symmetric_eigenvalues();
             let kappa = cond.amax() / cond.iter().fold(f64::INFINITY, |a, &b| a.min(b.abs()));
             let err = (DVector::from_vec(rhs) - DVector::from_column_slice(&acc)).amax();
-            assert!(err <= 1e-13 * kappa * 3.0, "{label}: FD(ID) error {err:e}, κ {kappa:e}");
+            assert!(
+                err <= 1e-13 * kappa * 3.0,
+                "{label}: FD(ID) error {err:e}, κ {kappa:e}"
+            );
         }
     }
 }
@@ -221,7 +234,12 @@ fn derivatives_by_q_and_qd_do_not_change() {
                     mass_matrix: Some(&mut mm),
                 },
             );
-            (dq, dv, DVector::from_vec(tau), DMatrix::from_row_slice(nv, nv, &mm))
+            (
+                dq,
+                dv,
+                DVector::from_vec(tau),
+                DMatrix::from_row_slice(nv, nv, &mm),
+            )
         };
         let (dq0, dv0, _, _) = run(&plain);
         let (dq, dv, tau, mm) = run(&model);
@@ -238,7 +256,10 @@ fn derivatives_by_q_and_qd_do_not_change() {
 #[test]
 fn mimic_armature_is_reflected_through_the_constraint() {
     let mut r = rng(9);
-    let gripper = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/gripper_arm.urdf");
+    let gripper = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/data/gripper_arm.urdf"
+    );
     let model = with_armature(&Model::from_urdf_file(gripper).unwrap(), &mut r);
     let full = model.without_mimics();
     let (s, b) = model.mimic_map();

@@ -357,7 +357,10 @@ functions! {
             " Joint torque regressor `Y(q, q̇, q̈)`: `inverse_dynamics(q, qd, qdd) = Y · PARAMS`,",
             " linear in the inertial parameters (10 per body, see [`PARAMS`]).",
         ],
-        build: |l, _| Ok(l.regressor()),
+        build: |l, _| {
+            l.armature_note();
+            Ok(l.regressor())
+        },
     },
     /// `base_regressor`.
     BaseRegressor => {
@@ -371,6 +374,7 @@ functions! {
             " `β = BASE_MAP · PARAMS` (see [`BASE_PARAMS`]); full column rank.",
         ],
         build: |l, _| {
+            l.armature_note();
             let y = l.regressor();
             let cols = l.base_params().columns.clone();
             let p = 10 * l.sm.model.bodies();
@@ -1015,8 +1019,21 @@ impl<'m> Lowering<'m> {
         self.parametric_id.clone().expect("just built")
     }
 
+    /// For a model with armature, the doc note of the regressors: the
+    /// armature is not a parameter, `τ = Y · PARAMS + a ∘ q̈`.
+    fn armature_note(&mut self) {
+        let a = self.sm.model.armature_diagonal();
+        if a.iter().any(|&x| x != 0.0) {
+            let list: Vec<String> = a.iter().map(|x| format!("{x:?}")).collect();
+            self.notes.push(format!(
+                " The joints' armature is not an inertial parameter: `inverse_dynamics = Y · PARAMS + a ∘ qdd` with `a = [{}]`, the diagonal it adds to the mass matrix.",
+                list.join(", ")
+            ));
+        }
+    }
+
     /// `Y = ∂τ/∂π`, nv × (10 · bodies) row-major: τ is linear in π, so the
-    /// derivative is exact and free of π.
+    /// derivative is exact and free of π; the armature's `a ∘ q̈` drops out.
     pub fn regressor(&mut self) -> Vec<Id> {
         if self.regressor.is_none() {
             let tau = self.parametric_id();

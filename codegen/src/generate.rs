@@ -274,6 +274,31 @@ impl Lowered<'_> {
     }
 }
 
+/// [`lower`] takes the model as it is: [`Options::armature`] must already be
+/// applied ([`Options::apply_armature`], as [`generate`] does), or it would be
+/// silently ignored.
+fn check_armature_applied(model: &Model, opts: &Options) -> Result<(), GenerateError> {
+    if opts.armature.is_empty() {
+        return Ok(());
+    }
+    let mut applied = model.clone();
+    opts.apply_armature(&mut applied)?;
+    if applied
+        .joints
+        .iter()
+        .zip(&model.joints)
+        .any(|(a, m)| a.armature != m.armature)
+    {
+        return Err(GenerateError::new(
+            &model.source,
+            "robot",
+            GenerateErrorKind::InvalidOption,
+            "Options::armature would change this model's armature, and `lower` takes the model as it is: apply it first with Options::apply_armature (`generate` does)",
+        ));
+    }
+    Ok(())
+}
+
 /// Refuses what the generator cannot serve: no moving joints, more than
 /// [`Options::max_dof`], non-finite gravity.
 fn check_request(model: &Model, opts: &Options) -> Result<(), GenerateError> {
@@ -437,6 +462,7 @@ pub fn lower_with<'m>(
     extra: &[FunctionDef],
 ) -> Result<Lowered<'m>, GenerateError> {
     check_request(model, opts)?;
+    check_armature_applied(model, opts)?;
     let tips = tips(model, opts)?;
     let idents = tip_idents(&tips);
     let table = Function::ALL
@@ -536,6 +562,16 @@ pub fn generate_with(
     opts: &Options,
     extra: &[FunctionDef],
 ) -> Result<Generated, GenerateError> {
+    // The armature option changes the model before it is lowered.
+    let with_armature;
+    let model = if opts.armature.is_empty() {
+        model
+    } else {
+        let mut m = model.clone();
+        opts.apply_armature(&mut m)?;
+        with_armature = m;
+        &with_armature
+    };
     let Lowered {
         sm,
         specs,
@@ -880,23 +916,34 @@ fn header(
                 j.idx_v + 6
             )),
             None => h.push_str(&format!(
-                "//   q[{}] {} ({})\n",
+                "//   q[{}] {} ({}){}\n",
                 j.idx_q,
                 comment_safe(&j.name),
-                j.kind.as_str()
+                j.kind.as_str(),
+                armature_words(j.armature)
             )),
             Some(m) => h.push_str(&format!(
-                "//   mimic {} ({}) = {} * q[{}] + {}\n",
+                "//   mimic {} ({}) = {} * q[{}] + {}{}\n",
                 comment_safe(&j.name),
                 j.kind.as_str(),
                 m.multiplier,
                 m.idx_q,
-                m.offset
+                m.offset,
+                armature_words(j.armature)
             )),
         }
     }
     h.push_str("// Conventions: SI units, radians; poses base -> tip, row-major; Jacobian rows vx vy vz wx wy wz.\n\n");
     h
+}
+
+/// `, armature A` for a joint's header line, nothing without armature.
+fn armature_words(a: f64) -> String {
+    if a == 0.0 {
+        String::new()
+    } else {
+        format!(", armature {a}")
+    }
 }
 
 /// The module: the (small) constants parsed from tokens, then the function

@@ -16,6 +16,9 @@
 //! generator, the Builder and the command line refuse the same values with
 //! the same words.
 
+use symdyn_model::Model;
+
+use crate::error::{GenerateError, GenerateErrorKind};
 use crate::functions::Function;
 
 /// Calls the macro `$callback!` with the table of generation options.
@@ -375,6 +378,37 @@ macro_rules! option_table {
                 }
             }
 
+            /// Armature (reflected rotor inertia, `J_rotor · gear_ratio²`; kg·m², or kg
+            /// for a prismatic joint) per joint, `(joint, value)`, applied to the model
+            /// in order before it is lowered ([`Options::apply_armature`]): it adds to
+            /// `M`'s diagonal entry of each of the joint's degrees of freedom, and so
+            /// to inverse and forward dynamics and the kinetic energy
+            /// ([`Joint::armature`](symdyn_model::Joint::armature)). The name `*`
+            /// stands for every joint with coordinates of its own (not the
+            /// free-flyer, not mimic joints). Empty (the default): the model's own.
+            armature: Vec<(String, f64)> {
+                default Vec::new();
+                setting Armature "Options::armature";
+                builder {
+                    "Builder::armature(\"JOINT\", VALUE)"
+                    /// Sets `joint`'s armature (reflected rotor inertia, kg·m² or kg for a
+                    /// prismatic joint; `"*"` for every joint with coordinates of its own);
+                    /// call several times for several joints, later calls win.
+                    fn armature(joint: &str, value: f64) push (joint.to_string(), value);
+                }
+                golden { "armature" |o| o.armature = vec![("*".to_string(), 0.05)] }
+                cli {
+                    "--armature JOINT=VALUE"
+                    #[arg(long = "armature", value_name = "JOINT=VALUE", value_parser = $crate::options::parse_armature)]
+                    armature: Vec<(String, f64)> => |o, v| o.armature = v;
+                    generate {
+                        /// Armature of a joint (reflected rotor inertia J_rotor · gear², kg·m², kg
+                        /// for a prismatic joint), added to the mass matrix's diagonal; repeat for
+                        /// several joints; `*=VALUE` for every joint with coordinates of its own.
+                    }
+                }
+            }
+
             /// Use the module's own branch-free `sincos` rather than `f64::sin_cos`.
             fast_trig: bool {
                 default true;
@@ -569,8 +603,89 @@ impl Options {
                 problem,
             })?;
         }
+        for (joint, value) in &self.armature {
+            check_armature(joint, *value).map_err(|problem| OutOfRange {
+                setting: Setting::Armature,
+                problem,
+            })?;
+        }
         Ok(())
     }
+
+    /// Sets [`Options::armature`] on `model`, entry by entry in order (`*`:
+    /// every joint with coordinates of its own), as [`generate`](crate::generate)
+    /// does before lowering; [`lower`](crate::lower) takes the model as it is
+    /// and refuses one that this would change.
+    ///
+    /// # Errors
+    /// A value out of range ([`Options::check`]), or a name that is no moving
+    /// joint of the model (the message names the nearest) or is the free-flyer.
+    pub fn apply_armature(&self, model: &mut Model) -> Result<(), GenerateError> {
+        for (joint, value) in &self.armature {
+            check_armature(joint, *value).map_err(|problem| {
+                GenerateError::new(
+                    &model.source,
+                    format!("joint \"{}\"", joint.escape_debug()),
+                    GenerateErrorKind::InvalidOption,
+                    format!("Options::armature: {problem}"),
+                )
+            })?;
+            if joint == ALL_JOINTS {
+                let names: Vec<String> = model
+                    .independent_joints()
+                    .filter(|j| j.kind != symdyn_model::JointKind::FreeFlyer)
+                    .map(|j| j.name.clone())
+                    .collect();
+                for name in names {
+                    model.set_armature(&name, *value)?;
+                }
+            } else {
+                model.set_armature(joint, *value)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The name in [`Options::armature`] that stands for every joint with
+/// coordinates of its own.
+pub const ALL_JOINTS: &str = "*";
+
+fn check_armature(joint: &str, value: f64) -> Result<(), String> {
+    if joint.is_empty() {
+        return Err("the joint name is empty".into());
+    }
+    if !value.is_finite() || value < 0.0 {
+        return Err(format!(
+            "armature {value} of joint \"{}\": it must be finite and ≥ 0",
+            joint.escape_debug()
+        ));
+    }
+    Ok(())
+}
+
+/// One entry of [`Options::armature`] from text, `JOINT=VALUE` (a command
+/// line's `--armature`), checked as [`Options::check`] does.
+///
+/// # Errors
+/// No `=`, an empty name, a value that is not a number, negative or not finite.
+pub fn parse_armature(s: &str) -> Result<(String, f64), String> {
+    let Some((joint, value)) = s.rsplit_once('=') else {
+        return Err(format!(
+            "\"{}\" is not JOINT=VALUE (e.g. elbow=0.05, or *=0.05 for every joint)",
+            s.escape_debug()
+        ));
+    };
+    let joint = joint.trim();
+    let value: f64 = value.trim().parse().map_err(|e| {
+        format!(
+            "the armature \"{}\" of joint \"{}\" is not a number: {e}",
+            value.trim().escape_debug(),
+            joint.escape_debug()
+        )
+    })?;
+    check_armature(joint, value)?;
+    Ok((joint.to_string(), value))
 }
 
 fn check_max_statements(n: usize) -> Result<usize, String> {
@@ -633,7 +748,7 @@ mod tests {
 
     #[test]
     fn every_option_has_one_setting_and_its_words() {
-        assert_eq!(Setting::ALL.len(), 14);
+        assert_eq!(Setting::ALL.len(), 15);
         for &s in Setting::ALL {
             assert!(s.option_words().starts_with("Options::"), "{s:?}");
             assert!(s.option_words()[9..].starts_with(s.field()), "{s:?}");

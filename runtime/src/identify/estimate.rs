@@ -49,7 +49,8 @@ pub fn perturbed_masses(params: &[f64], spread: f64, seed: u64) -> (Vec<f64>, Ve
 }
 
 /// Noise-free measurements of the robot with parameters `params` along
-/// `trajectory` at `times`: `τ = Y(q, q̇, q̈) π`, its inverse dynamics.
+/// `trajectory` at `times`: `τ = Y(q, q̇, q̈) π + a ∘ q̈`, its inverse
+/// dynamics (`a` the model's armature, [`armature_torque`]).
 pub fn measure(
     model: &Model,
     gravity: &Vector3<f64>,
@@ -70,7 +71,8 @@ pub fn measure(
         .map(|&t| {
             let (q, qd, qdd) = trajectory.sample(t);
             let y = regressor(model, gravity, &q, &qd, &qdd)?;
-            let tau = (y * &pi).iter().copied().collect();
+            let known = armature_torque(model, &qdd);
+            let tau = (y * &pi).iter().zip(&known).map(|(t, a)| t + a).collect();
             Ok(Sample { q, qd, qdd, tau })
         })
         .collect()
@@ -96,7 +98,9 @@ pub fn add_noise(samples: &mut [Sample], sigma: &[f64], seed: u64) {
 }
 
 /// The base regressor and the torques stacked over `samples`: row
-/// `s · nv + j` is joint `j` at sample `s`.
+/// `s · nv + j` is joint `j` at sample `s`. The torques are those the
+/// inertial parameters explain, `τ − a ∘ q̈`: the model's armature `a` is
+/// known, not identified ([`armature_torque`]), so it is taken out first.
 pub fn stack_base(
     model: &Model,
     gravity: &Vector3<f64>,
@@ -117,9 +121,36 @@ pub fn stack_base(
         let y = regressor(model, gravity, &s.q, &s.qd, &s.qdd)?;
         yb.view_mut((k * nv, 0), (nv, b))
             .copy_from(&y.select_columns(base.columns.iter()));
-        tau.rows_mut(k * nv, nv).copy_from_slice(&s.tau);
+        if s.qdd.len() != nv {
+            return Err(IdentifyError::Length {
+                what: "qdd",
+                len: s.qdd.len(),
+                expected: nv,
+            });
+        }
+        let known = armature_torque(model, &s.qdd);
+        for (j, (t, a)) in s.tau.iter().zip(&known).enumerate() {
+            tau[k * nv + j] = t - a;
+        }
     }
     Ok((yb, tau))
+}
+
+/// The torque of the joints' armature at accelerations `qdd` (`nv`
+/// entries): `a ∘ q̈` with `a` = [`Model::armature_diagonal`], the part of
+/// inverse dynamics that is not linear in the inertial parameters:
+/// `inverse_dynamics(q, q̇, q̈) = Y(q, q̇, q̈) π + a ∘ q̈`. Zero without armature.
+///
+/// # Panics
+/// If `qdd.len() != model.nv()`.
+pub fn armature_torque(model: &Model, qdd: &[f64]) -> Vec<f64> {
+    assert_eq!(qdd.len(), model.nv(), "qdd has the model's nv entries");
+    model
+        .armature_diagonal()
+        .iter()
+        .zip(qdd)
+        .map(|(a, x)| a * x)
+        .collect()
 }
 
 /// A least-squares estimate of the base parameters.

@@ -5,7 +5,10 @@
 //! Inverse dynamics is linear in the bodies' inertial parameters,
 //! `τ = Y(q, q̇, q̈) π`, with 10 parameters per body
 //! `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]` (inertia about the
-//! body frame's origin, body axes; [`symdyn_model::params`]). Generated code
+//! body frame's origin, body axes; [`symdyn_model::params`]). The joints'
+//! armature is not among them: it is known and adds `a ∘ q̈`
+//! ([`armature_torque`]), which [`measure`] includes and [`stack_base`] takes
+//! out of the measured torques before the fit. Generated code
 //! has `regressor` when generated with `--parameters`; this module computes
 //! the same matrix for any [`Model`] loaded at run time ([`regressor`]), so a
 //! robot can be identified without generating code for it:
@@ -57,8 +60,8 @@ mod excitation;
 mod regressor;
 
 pub use estimate::{
-    Estimate, Measurements, Sample, add_noise, gaussian, least_squares, measure, perturbed_masses,
-    prediction_rms, stack_base, torque_rms,
+    Estimate, Measurements, Sample, add_noise, armature_torque, gaussian, least_squares, measure,
+    perturbed_masses, prediction_rms, stack_base, torque_rms,
 };
 pub use excitation::{Excitation, ExcitationSpec, FourierTrajectory, condition_number, excitation};
 pub use regressor::{base_columns, base_params, regressor};

@@ -8,8 +8,10 @@ use symdyn_model::params::{BaseParams, base_params_of, sample_states};
 use symdyn_model::{Force, Model, Motion, RigidTransform, SpatialInertia};
 
 /// The joint torque regressor: `nv × 10·bodies` with
-/// `inverse_dynamics(q, q̇, q̈) = Y · π` for every parameter vector `π`
-/// (layout of [`symdyn_model::params`]) and gravity `gravity` (base frame).
+/// `inverse_dynamics(q, q̇, q̈) = Y · π + a ∘ q̈` for every parameter vector
+/// `π` (layout of [`symdyn_model::params`]) and gravity `gravity` (base
+/// frame); `a ∘ q̈` is the joints' armature, which is not an inertial
+/// parameter ([`super::armature_torque`]).
 ///
 /// The forward pass is Newton–Euler's (velocities `v_i` and accelerations
 /// `a_i` in body coordinates, `−g` as base acceleration). Column `10 i + k`
