@@ -690,3 +690,20 @@ fn scalar_types_are_f64_or_f32() {
         &["--scalar", "f16", "f32"],
     );
 }
+
+#[test]
+fn info_describes_a_model_with_ball_joints_and_says_why_nothing_is_generated() {
+    let xml = format!(
+        "{}/tests/data/mjcf/agility_cassie/cassie.xml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let (out, _) = run(&["info", &xml]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("spherical"), "the joint table lists the ball joints: {text}");
+    assert!(
+        text.contains("generated functions: none: joint \"")
+            && text.contains("symdyn_runtime::floating"),
+        "{text}"
+    );
+}

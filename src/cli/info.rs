@@ -50,8 +50,19 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
     let started = std::time::Instant::now();
     // Generated before anything is printed: a refused option prints nothing.
     // Errors name the options as this command's flags.
-    let generated =
-        generate(&model, &opts).map_err(|e| e.worded(super::args::flag_words).to_string())?;
+    // A joint the generator does not emit (a ball joint) leaves a model the
+    // generic runtime runs: `info` still describes it, and says why there
+    // are no counts.
+    let generated = match generate(&model, &opts) {
+        Ok(g) => Ok(g),
+        Err(e)
+            if e.kind == symdyn::codegen::GenerateErrorKind::Unsupported
+                && e.element.starts_with("joint ") =>
+        {
+            Err(format!("{} {}", e.element, e.problem))
+        }
+        Err(e) => return Err(e.worded(super::args::flag_words).to_string().into()),
+    };
     let elapsed = started.elapsed();
     // Write errors (a closed pipe: `symdyn info | head`) are returned, not panics.
     let stdout = std::io::stdout();
@@ -111,6 +122,13 @@ pub fn run(a: InfoArgs) -> Result<(), CliError> {
         }
     }
     writeln!(o)?;
+    let generated = match generated {
+        Ok(g) => g,
+        Err(why) => {
+            writeln!(o, "generated functions: none: {why}")?;
+            return Ok(());
+        }
+    };
     writeln!(o, "tips       {}", generated.tips.join(", "))?;
     writeln!(
         o,

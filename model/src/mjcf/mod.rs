@@ -598,14 +598,21 @@ impl Reader<'_> {
     ) -> Result<HashMap<String, MimicSpec>, ModelError> {
         let mut out = HashMap::new();
         let mut warned: Vec<&str> = Vec::new();
-        let root_at = self.scan.root.clone();
         let mut warn_kind =
             |kind: &'static str, problem: &str, warnings: &mut Vec<ModelWarning>| {
                 if warned.contains(&kind) {
                     return;
                 }
                 warned.push(kind);
-                let (file, element) = match &root_at {
+                // The first constraint of the kind, else the file's root.
+                let first = self
+                    .scan
+                    .equality_kinds
+                    .iter()
+                    .find(|(k, _)| *k == kind)
+                    .map(|(_, at)| at)
+                    .or(self.scan.root.as_ref());
+                let (file, element) = match first {
                     Some(a) => (
                         a.file.clone(),
                         format!("<equality><{kind}> (line {})", a.line),

@@ -61,6 +61,8 @@ pub(super) struct Scan {
     pub root: Option<At>,
     /// Sections present that symdyn does not read: tag → first place.
     pub ignored: Vec<(&'static str, At)>,
+    /// Kinds of `<equality>` constraints present (`connect`, `weld`, …) → first place.
+    pub equality_kinds: Vec<(&'static str, At)>,
     /// The `<mesh inertia>` values other than `legacy` given, with where.
     pub mesh_inertia: Vec<(String, At)>,
     /// Every `class`/`childclass` used: the element as messages name it, the class, where.
@@ -376,6 +378,17 @@ impl Walker {
                     && i != "legacy"
                 {
                     self.scan.mesh_inertia.push((i.to_string(), at.clone()));
+                }
+            }
+            t @ ("connect" | "weld" | "tendon" | "flex" | "flexvert")
+                if node.parent_element().map(|p| p.tag_name().name()) == Some("equality") =>
+            {
+                let kind = ["connect", "weld", "tendon", "flex", "flexvert"]
+                    .into_iter()
+                    .find(|k| *k == t)
+                    .unwrap_or("constraint");
+                if !self.scan.equality_kinds.iter().any(|(k, _)| *k == kind) {
+                    self.scan.equality_kinds.push((kind, at.clone()));
                 }
             }
             t if IGNORED.contains(&t)
