@@ -700,7 +700,10 @@ fn info_describes_a_model_with_ball_joints_and_says_why_nothing_is_generated() {
     let (out, _) = run(&["info", &xml]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.contains("spherical"), "the joint table lists the ball joints: {text}");
+    assert!(
+        text.contains("spherical"),
+        "the joint table lists the ball joints: {text}"
+    );
     assert!(
         text.contains("generated functions: none: joint \"")
             && text.contains("symdyn_runtime::floating"),
