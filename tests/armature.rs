@@ -337,7 +337,7 @@ fn the_option_applies_to_the_model_in_order() {
         armature: vec![("jiont2".into(), 0.1)],
         ..Options::default()
     };
-    let err = generate(&model, &typo).err().expect("refused");
+    let err = generate(&model, &typo).expect_err("refused");
     assert_eq!(
         err.kind,
         GenerateErrorKind::Model(ModelErrorKind::UnknownJoint),
