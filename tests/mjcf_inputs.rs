@@ -176,3 +176,33 @@ fn the_cli_reads_mjcf() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// A file's `<option gravity>` is not what the dynamics use: it is warned
+/// about, naming the flag that applies it; MuJoCo's default is not.
+#[test]
+fn a_non_default_gravity_is_warned_about() {
+    let xml = |option: &str| {
+        format!(
+            r#"<mujoco>{option}<worldbody><body name="a"><joint name="j" axis="0 1 0"/>
+               <inertial pos="0 0 0" mass="1" diaginertia="0.1 0.1 0.1"/></body></worldbody></mujoco>"#
+        )
+    };
+    let moon = Model::from_mjcf_str(&xml(r#"<option gravity="0 0 -1.62"/>"#), "moon.xml").unwrap();
+    let w: Vec<String> = moon.warnings().iter().map(|w| w.to_string()).collect();
+    assert!(
+        w.iter()
+            .any(|w| w.contains("<option gravity>") && w.contains("--gravity 0 0 -1.62")),
+        "{w:?}"
+    );
+    for option in ["", r#"<option gravity="0 0 -9.81"/>"#] {
+        let earth = Model::from_mjcf_str(&xml(option), "earth.xml").unwrap();
+        assert!(
+            earth
+                .warnings()
+                .iter()
+                .all(|w| !w.to_string().contains("gravity")),
+            "{:?}",
+            earth.warnings()
+        );
+    }
+}

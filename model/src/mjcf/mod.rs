@@ -434,6 +434,20 @@ impl Reader<'_> {
                 ),
             });
         }
+        // MuJoCo's default; symdyn's gravity is the generator's option, so a
+        // file that asks for another one must be told.
+        let g = self.mj.option.gravity;
+        if g != [0.0, 0.0, -9.81] {
+            warnings.push(ModelWarning {
+                file: self.source.to_string(),
+                element: "<option gravity>".into(),
+                kind: K::Parse,
+                problem: format!(
+                    "gravity=\"{} {} {}\" is not read: the dynamics use the generator's gravity (default 0 0 -9.81); pass --gravity {} {} {} (Options::gravity) for the file's",
+                    g[0], g[1], g[2], g[0], g[1], g[2]
+                ),
+            });
+        }
         for (value, at) in &self.scan.mesh_inertia {
             warnings.push(ModelWarning {
                 file: at.file.clone(),
