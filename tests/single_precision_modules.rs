@@ -7,7 +7,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use symdyn::codegen::{Options, ScalarType, generate};
@@ -25,24 +25,6 @@ fn rustc(args: &[&str], dir: &Path) {
         "rustc {args:?} failed:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
-}
-
-/// The `libm` rlib cargo built for this test crate (a dev-dependency).
-fn libm_rlib() -> (PathBuf, PathBuf) {
-    let deps = std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .to_path_buf();
-    let rlib = std::fs::read_dir(&deps)
-        .unwrap()
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .find(|p| {
-            let n = p.file_name().unwrap().to_string_lossy();
-            n.starts_with("liblibm-") && n.ends_with(".rlib")
-        })
-        .expect("libm rlib next to the test binary (libm is a dev-dependency)");
-    (rlib, deps)
 }
 
 /// The f32 no_std module of a bundled robot, as the generated crate compiles
@@ -97,7 +79,7 @@ fn every_bundled_robot_compiles_in_f32_under_no_std_without_f64() {
         ));
     }
     std::fs::write(dir.path().join("lib.rs"), lib).unwrap();
-    let (rlib, deps) = libm_rlib();
+    let (rlib, deps) = common::libm_rlib();
     let extern_arg = format!("libm={}", rlib.display());
     let dep_arg = format!("dependency={}", deps.display());
     let mut args = vec![

@@ -4,7 +4,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use symdyn::codegen::{Options, generate};
@@ -66,27 +66,9 @@ fn std_module_compiles_standalone_without_warnings() {
     }
 }
 
-/// The `libm` rlib cargo built for this test crate (a dev-dependency).
-fn libm_rlib() -> (PathBuf, PathBuf) {
-    let deps = std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .to_path_buf();
-    let rlib = std::fs::read_dir(&deps)
-        .unwrap()
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .find(|p| {
-            let n = p.file_name().unwrap().to_string_lossy();
-            n.starts_with("liblibm-") && n.ends_with(".rlib")
-        })
-        .expect("libm rlib next to the test binary (libm is a dev-dependency)");
-    (rlib, deps)
-}
-
 #[test]
 fn no_std_module_compiles_under_no_std() {
-    let (rlib, deps) = libm_rlib();
+    let (rlib, deps) = common::libm_rlib();
     let extern_arg = format!("libm={}", rlib.display());
     let dep_arg = format!("dependency={}", deps.display());
     // With the module's own sincos (the default) nothing outside `core` is
@@ -192,7 +174,7 @@ fn cli_generates_a_compiling_module_from_a_vendor_urdf() {
 /// trig through `libm` (whose sin/cos/sincos the lane type then calls).
 #[test]
 fn no_std_batched_module_compiles_under_no_std() {
-    let (rlib, deps) = libm_rlib();
+    let (rlib, deps) = common::libm_rlib();
     let extern_arg = format!("libm={}", rlib.display());
     let dep_arg = format!("dependency={}", deps.display());
     for (fast_trig, needs_libm) in [(true, false), (false, true)] {

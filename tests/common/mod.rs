@@ -96,3 +96,21 @@ pub fn rustc_check(name: &str, src: &str) -> Result<(), String> {
     }
     Ok(())
 }
+
+/// The `libm` rlib cargo built for this test crate (a dev-dependency).
+pub fn libm_rlib() -> (std::path::PathBuf, std::path::PathBuf) {
+    let deps = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_path_buf();
+    let rlib = std::fs::read_dir(&deps)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .find(|p| {
+            let n = p.file_name().unwrap().to_string_lossy();
+            n.starts_with("liblibm-") && n.ends_with(".rlib")
+        })
+        .expect("libm rlib next to the test binary (libm is a dev-dependency)");
+    (rlib, deps)
+}
